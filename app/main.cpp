@@ -1,0 +1,38 @@
+// twinmix: SPH of twin-screw extruders, and the parameter-study service around it.
+#include <iostream>
+#include <map>
+#include <stdexcept>
+
+#include "app/commands.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: twinmix COMMAND [ARGS]
+
+commands:
+  validate CASE [--dp MM] [--wall adami|monaghan|both] [--json] [--threads N]
+                          analytic flows: poiseuille, couette, taylor-couette, annulus
+  scene --doc             the scene parameter table (Markdown)
+  scene --check FILE      validate a scene file and print it with every default filled in
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace twinmix::app;
+  const std::map<std::string, int (*)(const Args&)> commands = {
+      {"validate", validate_command},
+      {"scene", scene_command},
+  };
+  if (argc < 2 || commands.find(argv[1]) == commands.end()) {
+    std::cerr << kUsage;
+    return argc < 2 ? 2 : (std::string(argv[1]) == "--help" ? 0 : 2);
+  }
+  const Args args(argv + 2, argv + argc);
+  try {
+    return commands.at(argv[1])(args);
+  } catch (const std::exception& e) {
+    std::cerr << "twinmix " << argv[1] << ": " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,34 @@
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/commands.h"
+#include "solver/scene/parameter.h"
+
+namespace twinmix::app {
+
+int scene_command(const Args& args) {
+  if (has_flag(args, "--doc")) {
+    std::cout << scene::parameters_markdown();
+    return 0;
+  }
+  const std::string file = flag_value(args, "--check", "");
+  if (file.empty()) {
+    std::cerr << "usage: twinmix scene --doc | --check FILE\n";
+    return 2;
+  }
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const scene::Resolution r = scene::resolve_text(text.str());
+  if (!r.ok()) {
+    std::cerr << scene::format_errors(r.errors);
+    return 1;
+  }
+  std::cout << r.scene.resolved.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace twinmix::app

@@ -1,0 +1,5 @@
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(bench_sources)
+  add_executable(twinmix_bench ${bench_sources})
+  target_link_libraries(twinmix_bench PRIVATE twinmix_solver benchmark::benchmark)
+endif()

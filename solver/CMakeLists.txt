@@ -1,0 +1,25 @@
+# The solver: physics, geometry, analysis and I/O. It links no HTTP or SQL library.
+# One static library per sub-area so that each can be built and tested on its own.
+function(twinmix_solver_library name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
+    target_link_libraries(${name} PUBLIC ${ARGN})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR})
+    target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
+endfunction()
+
+twinmix_solver_library(twinmix_scene scene nlohmann_json::nlohmann_json)
+twinmix_solver_library(twinmix_sph sph twinmix_scene Eigen3::Eigen OpenMP::OpenMP_CXX)
+twinmix_solver_library(twinmix_geometry geometry twinmix_sph)
+twinmix_solver_library(twinmix_analysis analysis twinmix_sph)
+twinmix_solver_library(twinmix_validation validation twinmix_sph)
+twinmix_solver_library(twinmix_io io twinmix_sph HDF5::HDF5)
+target_compile_definitions(twinmix_scene PUBLIC TWINMIX_MODEL_VERSION="${TWINMIX_MODEL_VERSION}")
+
+add_library(twinmix_solver INTERFACE)
+target_link_libraries(twinmix_solver INTERFACE twinmix_geometry twinmix_analysis twinmix_validation twinmix_io)

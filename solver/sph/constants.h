@@ -1,0 +1,36 @@
+// The constants of one run, derived once from the scene and the setup (SI units).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "solver/scene/scene.h"
+#include "solver/sph/equation_of_state_cole.h"
+#include "solver/sph/kernel_cubic_spline.h"
+#include "solver/sph/setup.h"
+#include "solver/sph/terms.h"
+
+namespace twinmix::sph {
+
+enum class WallModel { Adami2012, Monaghan2003 };
+
+struct Constants {
+  double dp_m;
+  double h_m;
+  double rho0_kg_m3;
+  double mu_pa_s;
+  double max_speed_m_s;  // V of eq. (5)
+  double c_m_s;          // speed of sound
+  double cfl;
+  double force_cfl;
+  Eigen::Vector3d body_force_m_s2;
+  WallModel wall_model;
+  CubicSplineKernel kernel;
+  EquationOfStateCole eos;
+  ViscosityCleary1998 viscosity;
+  BoundaryForceMonaghan2003 boundary_force;
+};
+
+// c = 10 V (eq. 5) unless the scene sets c.
+Constants derive_constants(const scene::Scene& scene, const Setup& setup);
+
+}  // namespace twinmix::sph

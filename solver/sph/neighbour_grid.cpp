@@ -1,0 +1,63 @@
+#include "solver/sph/neighbour_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace twinmix::sph {
+
+void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radius) {
+  domain_ = domain;
+  radius2_ = radius * radius;
+  const std::size_t n = ps.size();
+  const std::vector<double>* coord[3] = {&ps.x, &ps.y, &ps.z};
+  constexpr char kAxis[3] = {'x', 'y', 'z'};
+  for (int a = 0; a < 3; ++a) {
+    if (domain.periodic[a]) {
+      lo_[a] = domain.lo[a];
+      n_[a] = static_cast<std::int32_t>(std::floor(domain.length(a) / radius));
+      if (n_[a] < 3) {
+        throw std::invalid_argument(std::string("periodic length along ") + kAxis[a] +
+                                    " must hold at least three cells of 2h");
+      }
+      cell_size_[a] = domain.length(a) / n_[a];
+      continue;
+    }
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for (double v : *coord[a]) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (n == 0) lo = hi = 0;
+    lo_[a] = lo;
+    cell_size_[a] = radius;
+    const double cells = std::floor((hi - lo) / radius) + 1;
+    constexpr double kMaxCellsPerAxis = 1 << 20;
+    if (!(cells <= kMaxCellsPerAxis)) {
+      throw std::invalid_argument(std::string("particles spread too far along ") + kAxis[a] +
+                                  " for the neighbour grid (non-finite or escaped positions)");
+    }
+    n_[a] = static_cast<std::int32_t>(cells);
+  }
+  const std::int64_t ncell = std::int64_t(n_[0]) * n_[1] * n_[2];
+  constexpr std::int64_t kMaxCells = std::int64_t(1) << 31;
+  if (ncell >= kMaxCells) throw std::invalid_argument("neighbour grid too large");
+
+  cell_of_.resize(n);
+  start_.assign(static_cast<std::size_t>(ncell) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int32_t k[3];
+    for (int a = 0; a < 3; ++a) {
+      const double v = (*coord[a])[i];
+      std::int32_t c = static_cast<std::int32_t>(std::floor((v - lo_[a]) / cell_size_[a]));
+      k[a] = std::clamp(c, 0, n_[a] - 1);
+    }
+    cell_of_[i] = k[0] + n_[0] * (k[1] + n_[1] * k[2]);
+    ++start_[cell_of_[i] + 1];
+  }
+  for (std::int64_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
+  order_.resize(n);
+  std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+}  // namespace twinmix::sph

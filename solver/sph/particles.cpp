@@ -1,0 +1,35 @@
+#include "solver/sph/particles.h"
+
+#include <stdexcept>
+
+namespace twinmix::sph {
+
+void Particles::add_fluid(double px, double py, double pz, double m, double density) {
+  if (n_fluid != size()) throw std::logic_error("fluid particles must be added before walls");
+  x.push_back(px), y.push_back(py), z.push_back(pz);
+  vx.push_back(0), vy.push_back(0), vz.push_back(0);
+  rho.push_back(density), p.push_back(0), mass.push_back(m);
+  id.push_back(static_cast<std::uint32_t>(size() - 1));
+  ++n_fluid;
+}
+
+void Particles::add_wall(double px, double py, double pz, double nxw, double nyw, double nzw,
+                         double m, double density, std::uint16_t body_index) {
+  x.push_back(px), y.push_back(py), z.push_back(pz);
+  vx.push_back(0), vy.push_back(0), vz.push_back(0);
+  rho.push_back(density), p.push_back(0), mass.push_back(m);
+  id.push_back(static_cast<std::uint32_t>(size() - 1));
+  x0.push_back(px), y0.push_back(py), z0.push_back(pz);
+  nx0.push_back(nxw), ny0.push_back(nyw), nz0.push_back(nzw);
+  body.push_back(body_index);
+}
+
+void Particles::finalise() {
+  ax.assign(n_fluid, 0), ay.assign(n_fluid, 0), az.assign(n_fluid, 0), drho.assign(n_fluid, 0);
+  const std::size_t nw = n_wall();
+  nx = nx0, ny = ny0, nz = nz0;
+  wax.assign(nw, 0), way.assign(nw, 0), waz.assign(nw, 0);
+  ux.assign(nw, 0), uy.assign(nw, 0), uz.assign(nw, 0);
+}
+
+}  // namespace twinmix::sph

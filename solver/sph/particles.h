@@ -1,0 +1,44 @@
+// The particle set: structure-of-arrays fields, fluid particles first, wall particles after.
+// SI units throughout (m, m/s, kg, Pa).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace twinmix::sph {
+
+struct Particles {
+  // All particles, fluid in [0, n_fluid), walls in [n_fluid, size()).
+  std::vector<double> x, y, z;     // position, m
+  std::vector<double> vx, vy, vz;  // velocity, m/s (walls: the prescribed rigid-body velocity)
+  std::vector<double> rho;         // density, kg/m^3 (walls: extrapolated, Adami model)
+  std::vector<double> p;           // pressure, Pa
+  std::vector<double> mass;        // kg
+  std::vector<std::uint32_t> id;   // identity at creation, kept through any reordering
+  std::size_t n_fluid = 0;
+
+  // Fluid only, index i < n_fluid.
+  std::vector<double> ax, ay, az;  // acceleration at the current state, m/s^2
+  std::vector<double> drho;        // density rate, kg/m^3/s
+
+  // Walls only, index w = i - n_fluid.
+  std::vector<double> x0, y0, z0;      // rest position of the wall particle in its body, m
+  std::vector<double> nx0, ny0, nz0;   // rest unit normal, pointing into the fluid
+  std::vector<double> nx, ny, nz;      // current unit normal
+  std::vector<double> wax, way, waz;   // wall acceleration, m/s^2 (Adami pressure extrapolation)
+  std::vector<double> ux, uy, uz;      // velocity extrapolated from the fluid (Adami no-slip)
+  std::vector<std::uint16_t> body;     // index of the rigid body the particle belongs to
+
+  std::size_t size() const { return x.size(); }
+  std::size_t n_wall() const { return size() - n_fluid; }
+  bool is_fluid(std::size_t i) const { return i < n_fluid; }
+
+  void add_fluid(double px, double py, double pz, double m, double density);
+  void add_wall(double px, double py, double pz, double nxw, double nyw, double nzw, double m,
+                double density, std::uint16_t body_index);
+  // Resizes the per-kind arrays after all particles are added; fluid must be added first.
+  void finalise();
+};
+
+}  // namespace twinmix::sph

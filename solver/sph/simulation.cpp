@@ -1,0 +1,78 @@
+#include "solver/sph/simulation.h"
+
+#include <algorithm>
+
+namespace twinmix::sph {
+
+Simulation::Simulation(const scene::Scene& scene, Setup setup)
+    : setup_(std::move(setup)),
+      particles_(std::move(setup_.particles)),
+      constants_(derive_constants(scene, setup_)) {
+  particles_.finalise();
+  move_walls(particles_, setup_.bodies, setup_.domain, 0);
+  evaluate_rates();
+  particles_.ax.swap(new_rates_.ax), particles_.ay.swap(new_rates_.ay);
+  particles_.az.swap(new_rates_.az), particles_.drho.swap(new_rates_.drho);
+}
+
+// Velocity Verlet with a predicted velocity (second order, one rate evaluation per step):
+//   v_half = v_n + dt/2 a_n,  x_{n+1} = x_n + dt v_half,  v* = v_half + dt/2 a_n,
+//   a_{n+1} = a(x_{n+1}, v*, rho*),  v_{n+1} = v* + dt/2 (a_{n+1} - a_n);  rho likewise.
+// v* differs from v_{n+1} by O(dt^2), so the velocity-dependent viscous and continuity terms keep
+// the scheme second order (docs/physics.md).
+void Simulation::step(double t_stop) {
+  double dt = stable_time_step(particles_, constants_);
+  if (time_s_ + dt > t_stop) dt = t_stop - time_s_;
+  kick(dt / 2);
+  drift(dt);
+  time_s_ = time_s_ + dt >= t_stop ? t_stop : time_s_ + dt;
+  move_walls(particles_, setup_.bodies, setup_.domain, time_s_);
+  kick(dt / 2);
+  evaluate_rates();
+  correct(dt / 2);
+  last_dt_ = dt;
+  ++steps_;
+}
+
+void Simulation::evaluate_rates() {
+  grid_.build(particles_, setup_.domain, constants_.kernel.support());
+  update_pressure(particles_, constants_);
+  if (constants_.wall_model == WallModel::Adami2012) {
+    extrapolate_walls_adami(particles_, grid_, constants_);
+  }
+  compute_fluid_rates(particles_, grid_, constants_, new_rates_);
+}
+
+void Simulation::kick(double dt) {
+  Particles& ps = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+    ps.vx[i] += dt * ps.ax[i], ps.vy[i] += dt * ps.ay[i], ps.vz[i] += dt * ps.az[i];
+    ps.rho[i] += dt * ps.drho[i];
+  }
+}
+
+void Simulation::drift(double dt) {
+  Particles& ps = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+    ps.x[i] = setup_.domain.wrap_position(0, ps.x[i] + dt * ps.vx[i]);
+    ps.y[i] = setup_.domain.wrap_position(1, ps.y[i] + dt * ps.vy[i]);
+    ps.z[i] = setup_.domain.wrap_position(2, ps.z[i] + dt * ps.vz[i]);
+  }
+}
+
+void Simulation::correct(double half_dt) {
+  Particles& ps = particles_;
+  Rates& r = new_rates_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+    ps.vx[i] += half_dt * (r.ax[i] - ps.ax[i]);
+    ps.vy[i] += half_dt * (r.ay[i] - ps.ay[i]);
+    ps.vz[i] += half_dt * (r.az[i] - ps.az[i]);
+    ps.rho[i] += half_dt * (r.drho[i] - ps.drho[i]);
+  }
+  ps.ax.swap(r.ax), ps.ay.swap(r.ay), ps.az.swap(r.az), ps.drho.swap(r.drho);
+}
+
+}  // namespace twinmix::sph

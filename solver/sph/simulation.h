@@ -1,0 +1,45 @@
+// One SPH run: the particle state and the time step of the paper's formulation.
+#pragma once
+
+#include <string>
+
+#include "solver/scene/scene.h"
+#include "solver/sph/constants.h"
+#include "solver/sph/neighbour_grid.h"
+#include "solver/sph/setup.h"
+#include "solver/sph/stages.h"
+
+namespace twinmix::sph {
+
+class Simulation {
+ public:
+  Simulation(const scene::Scene& scene, Setup setup);
+
+  // Advances one time step, never past t_stop (so outputs fall on exact times).
+  void step(double t_stop);
+
+  double time() const { return time_s_; }
+  std::size_t steps() const { return steps_; }
+  double last_dt() const { return last_dt_; }
+  const Particles& particles() const { return particles_; }
+  const Domain& domain() const { return setup_.domain; }
+  const Constants& constants() const { return constants_; }
+  const Setup& setup() const { return setup_; }
+
+ private:
+  void evaluate_rates();  // neighbours -> walls -> pressure -> continuity and momentum
+  void kick(double dt);   // v += dt a, rho += dt drho (fluid)
+  void drift(double dt);  // x += dt v (fluid), wrapped into the periodic box
+  void correct(double half_dt);
+
+  Setup setup_;  // bodies and domain; its particles are moved into particles_
+  Particles particles_;
+  Constants constants_;
+  NeighbourGrid grid_;
+  Rates new_rates_;
+  double time_s_ = 0;
+  double last_dt_ = 0;
+  std::size_t steps_ = 0;
+};
+
+}  // namespace twinmix::sph

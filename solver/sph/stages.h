@@ -1,0 +1,39 @@
+// The stages of one SPH time step; simulation.cpp calls them in order.
+#pragma once
+
+#include <vector>
+
+#include "solver/sph/constants.h"
+#include "solver/sph/neighbour_grid.h"
+#include "solver/sph/particles.h"
+#include "solver/sph/rigid_motion.h"
+
+namespace twinmix::sph {
+
+// Rates of the fluid particles, written into the given arrays (size n_fluid).
+struct Rates {
+  std::vector<double> ax, ay, az, drho;
+  void resize(std::size_t n) { ax.resize(n), ay.resize(n), az.resize(n), drho.resize(n); }
+};
+
+// Places every wall particle by its body's rigid motion at time t: position, velocity,
+// acceleration and normal. Wall positions are never integrated.
+void move_walls(Particles& ps, const std::vector<RigidMotion>& bodies, const Domain& domain,
+                double t);
+
+// Pressure from density by the equation of state, eq. (4), for the fluid particles.
+void update_pressure(Particles& ps, const Constants& k);
+
+// Adami, Hu & Adams (2012), eqs. (22) and (27)-(28): wall pressure extrapolated from the fluid
+// with the hydrostatic and wall-acceleration correction, wall density from the inverse equation
+// of state, and the smoothed fluid velocity used for the no-slip condition.
+void extrapolate_walls_adami(Particles& ps, const NeighbourGrid& grid, const Constants& k);
+
+// Continuity (3) and momentum (6) for every fluid particle, with the walls of the chosen model.
+void compute_fluid_rates(const Particles& ps, const NeighbourGrid& grid, const Constants& k,
+                         Rates& out);
+
+// Time step: eq. (7) with the acceleration criterion k sqrt(h / |a|max).
+double stable_time_step(const Particles& ps, const Constants& k);
+
+}  // namespace twinmix::sph

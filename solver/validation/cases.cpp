@@ -1,0 +1,140 @@
+#include "solver/validation/cases.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "solver/scene/scene.h"
+#include "solver/sph/simulation.h"
+#include "solver/validation/analytic.h"
+#include "solver/validation/flow_geometry.h"
+
+namespace twinmix::validation {
+namespace {
+
+using nlohmann::json;
+
+// Water-like fluid at a Reynolds number far below 1: the flows are the viscous ones of the
+// extruder channels, and the time step is set by the viscous limit of eq. (7).
+constexpr double kViscosity_pa_s = 1e-3;
+constexpr double kDensity_kg_m3 = 1000;
+constexpr double kChannelHeight_mm = 1.0;
+constexpr double kInnerRadius_mm = 1.0, kOuterRadius_mm = 2.0;
+constexpr double kCouetteWallSpeed_m_s = 2.5e-5;
+constexpr double kPoiseuilleForce_m_s2 = 1e-4;  // Morris et al. (1997)
+constexpr double kInnerOmega_rad_s = 0.025;     // inner wall speed 2.5e-5 m/s
+constexpr double kAnnulusForce_m_s2 = 2e-4;     // axial peak comparable to the swirl
+// End times in units of the viscous time H^2 / nu: mid-transient for the plane flows (compared
+// with the series solutions), steady (slowest mode decayed to e^-10) for the cylinders.
+constexpr double kChannelTime_s = 0.3;
+constexpr double kCylinderTime_s = 1.0;
+
+double nu() { return kViscosity_pa_s / kDensity_kg_m3; }
+
+Eigen::Vector3d exact_velocity(const std::string& name, const Eigen::Vector3d& x, double t) {
+  const double H = kChannelHeight_mm * 1e-3, R1 = kInnerRadius_mm * 1e-3, R2 = kOuterRadius_mm * 1e-3;
+  if (name == "poiseuille") return {poiseuille_u(x.y(), t, H, kPoiseuilleForce_m_s2, nu()), 0, 0};
+  if (name == "couette") return {couette_u(x.y(), t, H, kCouetteWallSpeed_m_s, nu()), 0, 0};
+  const double r = std::hypot(x.x(), x.y());
+  const Eigen::Vector3d e_theta(-x.y() / r, x.x() / r, 0);
+  Eigen::Vector3d v = taylor_couette_u_theta(r, R1, R2, kInnerOmega_rad_s) * e_theta;
+  if (name == "annulus") v.z() = annular_poiseuille_u_z(r, R1, R2, kAnnulusForce_m_s2, nu());
+  return v;
+}
+
+}  // namespace
+
+json CaseResult::to_json() const {
+  return {{"case", name},
+          {"wall_model", wall_model},
+          {"dp_mm", dp_mm},
+          {"fluid_particles", fluid_particles},
+          {"wall_particles", wall_particles},
+          {"steps", steps},
+          {"end_time_s", end_time_s},
+          {"wall_seconds", wall_seconds},
+          {"threads", threads},
+          {"l2_error", l2_error},
+          {"linf_error", linf_error},
+          {"max_density_deviation", max_density_deviation}};
+}
+
+const std::vector<std::string>& case_names() {
+  static const std::vector<std::string> names = {"poiseuille", "couette", "taylor-couette", "annulus"};
+  return names;
+}
+
+bool is_case(const std::string& name) {
+  for (const auto& n : case_names()) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+json case_scene(const std::string& name, double dp_mm, const std::string& wall_model) {
+  if (!is_case(name)) throw std::invalid_argument("unknown validation case: " + name);
+  json s = {{"fluid", {{"viscosity_pa_s", kViscosity_pa_s}, {"density_kg_m3", kDensity_kg_m3}}},
+            {"resolution", {{"dp_mm", dp_mm}}},
+            {"wall", {{"model", wall_model}}},
+            {"analysis", {{"mixing", false}}}};
+  if (name == "poiseuille" || name == "couette") {
+    s["geometry"] = {{"element", "channel"}, {"channel_height_mm", kChannelHeight_mm}};
+    s["time"] = {{"end_s", kChannelTime_s}, {"output_every_s", kChannelTime_s / 10}};
+    if (name == "poiseuille") s["drive"] = {{"body_force_m_s2", kPoiseuilleForce_m_s2}};
+    if (name == "couette") s["drive"] = {{"wall_speed_m_s", kCouetteWallSpeed_m_s}};
+  } else {
+    s["geometry"] = {{"element", "annulus"},
+                     {"inner_radius_mm", kInnerRadius_mm},
+                     {"outer_radius_mm", kOuterRadius_mm}};
+    s["time"] = {{"end_s", kCylinderTime_s}, {"output_every_s", kCylinderTime_s / 10}};
+    s["drive"] = {{"omega_rad_s", kInnerOmega_rad_s}};
+    if (name == "annulus") s["drive"]["body_force_m_s2"] = kAnnulusForce_m_s2;
+  }
+  return s;
+}
+
+std::vector<double> default_ladder(const std::string& name) {
+  if (name == "poiseuille" || name == "couette") return {0.1, 0.05, 0.025};
+  return {1.0 / 6, 0.1, 1.0 / 14};
+}
+
+CaseResult run_case(const std::string& name, double dp_mm, const std::string& wall_model) {
+  const scene::Resolution resolution = scene::resolve(case_scene(name, dp_mm, wall_model));
+  if (!resolution.ok()) throw std::invalid_argument(scene::format_errors(resolution.errors));
+  const scene::Scene& sc = resolution.scene;
+  sph::Setup setup = sc.geometry.element == "channel" ? build_channel(sc) : build_annulus(sc);
+
+  const auto start = std::chrono::steady_clock::now();
+  sph::Simulation sim(sc, std::move(setup));
+  while (sim.time() < sc.time.end_s) sim.step(sc.time.end_s);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const sph::Particles& ps = sim.particles();
+  double err2 = 0, ref2 = 0, err_max = 0, ref_max = 0, rho_dev = 0;
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+    const Eigen::Vector3d exact = exact_velocity(name, {ps.x[i], ps.y[i], ps.z[i]}, sim.time());
+    const Eigen::Vector3d diff = Eigen::Vector3d(ps.vx[i], ps.vy[i], ps.vz[i]) - exact;
+    err2 += diff.squaredNorm(), ref2 += exact.squaredNorm();
+    err_max = std::max(err_max, diff.norm()), ref_max = std::max(ref_max, exact.norm());
+    rho_dev = std::max(rho_dev, std::abs(ps.rho[i] / sc.fluid.density_kg_m3 - 1));
+  }
+  CaseResult r;
+  r.name = name;
+  r.wall_model = wall_model;
+  r.dp_mm = dp_mm;
+  r.fluid_particles = ps.n_fluid;
+  r.wall_particles = ps.n_wall();
+  r.steps = sim.steps();
+  r.end_time_s = sim.time();
+  r.wall_seconds = seconds;
+  r.l2_error = std::sqrt(err2 / ref2);
+  r.linf_error = err_max / ref_max;
+  r.max_density_deviation = rho_dev;
+  r.threads = omp_get_max_threads();
+  return r;
+}
+
+}  // namespace twinmix::validation

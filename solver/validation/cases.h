@@ -1,0 +1,41 @@
+// The validation cases of `twinmix validate`: analytic flows run with the full solver, reported as
+// error against run time.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace twinmix::validation {
+
+struct CaseResult {
+  std::string name;
+  std::string wall_model;
+  double dp_mm = 0;
+  std::size_t fluid_particles = 0;
+  std::size_t wall_particles = 0;
+  std::size_t steps = 0;
+  double end_time_s = 0;
+  double wall_seconds = 0;
+  double l2_error = 0;    // sqrt(sum |v - v_exact|^2 / sum |v_exact|^2) over fluid particles
+  double linf_error = 0;  // max |v - v_exact| / max |v_exact|
+  double max_density_deviation = 0;  // max |rho / rho0 - 1| at the end
+  int threads = 1;
+
+  nlohmann::json to_json() const;
+};
+
+// "poiseuille", "couette", "taylor-couette", "annulus".
+const std::vector<std::string>& case_names();
+bool is_case(const std::string& name);
+
+// The scene of a case at one resolution, as user JSON (defaults filled by scene::resolve).
+nlohmann::json case_scene(const std::string& name, double dp_mm, const std::string& wall_model);
+
+// Resolutions run when --dp is not given, coarsest first.
+std::vector<double> default_ladder(const std::string& name);
+
+// Runs the case and compares with the analytic solution at the end time.
+CaseResult run_case(const std::string& name, double dp_mm, const std::string& wall_model);
+
+}  // namespace twinmix::validation

@@ -1,0 +1,19 @@
+include(GoogleTest)
+# One test binary per area: tests/<area>/*_test.cpp.
+function(twinmix_test_binary area)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
+  if(sources)
+    add_executable(${area}_tests ${sources})
+    target_link_libraries(${area}_tests PRIVATE ${ARGN} GTest::gtest_main)
+    target_compile_definitions(${area}_tests PRIVATE TWINMIX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                               TWINMIX_BINARY="$<TARGET_FILE:twinmix>")
+    gtest_discover_tests(${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+  endif()
+endfunction()
+
+twinmix_test_binary(scene twinmix_scene)
+twinmix_test_binary(sph twinmix_sph twinmix_validation)
+twinmix_test_binary(validation twinmix_validation)
+twinmix_test_binary(geometry twinmix_geometry twinmix_io)
+twinmix_test_binary(analysis twinmix_analysis)
+twinmix_test_binary(orchestrator twinmix_orchestrator)
