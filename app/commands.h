@@ -8,8 +8,12 @@ namespace twinmix::app {
 
 using Args = std::vector<std::string>;
 
-int validate_command(const Args& args);
-int scene_command(const Args& args);
+int validate_command(const Args& args);  // validate_command.cpp
+int scene_command(const Args& args);     // scene_command.cpp
+int run_command(const Args& args);       // run_command.cpp
+int geometry_command(const Args& args);  // geometry_command.cpp
+int study_command(const Args& args);     // study_command.cpp
+int export_command(const Args& args);    // export_command.cpp
 
 // Small argument helpers shared by the commands.
 bool has_flag(const Args& args, const std::string& flag);

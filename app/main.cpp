@@ -12,6 +12,15 @@ constexpr const char* kUsage = R"(usage: twinmix COMMAND [ARGS]
 commands:
   validate CASE [--dp MM] [--wall adami|monaghan|both] [--json] [--threads N]
                           analytic flows: poiseuille, couette, taylor-couette, annulus
+  run SCENE.json --out DIR [--threads N] [--progress bar|jsonl]
+                          one SPH run; writes DIR/result.json
+  geometry SCENE.json [--json] [--svg FILE] [--export FILE]
+                          the extruder geometry report, a cross-section picture, particles to HDF5
+  study SPEC.json --db FILE [--tier NAME] [--workers N] [--threads-per-run M] [--dry-run]
+                          expand a study into runs, run them, store the results in SQLite
+  study explain RUN_ID --db FILE
+                          what went into a run id
+  export --db FILE --study ID --format csv|json
   scene --doc             the scene parameter table (Markdown)
   scene --check FILE      validate a scene file and print it with every default filled in
 )";
@@ -23,6 +32,10 @@ int main(int argc, char** argv) {
   const std::map<std::string, int (*)(const Args&)> commands = {
       {"validate", validate_command},
       {"scene", scene_command},
+      {"run", run_command},
+      {"geometry", geometry_command},
+      {"study", study_command},
+      {"export", export_command},
   };
   if (argc < 2 || commands.find(argv[1]) == commands.end()) {
     std::cerr << kUsage;

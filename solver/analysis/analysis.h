@@ -1,0 +1,32 @@
+// What a run measures besides the SPH state: the mixing measure, FTLE, flow sections, fill
+// profile, snapshots. The run loop (solver/run/run.cpp) calls every analysis the scene asks for
+// at t = 0 and at every output time; a scene that asks for none pays nothing.
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "solver/scene/scene.h"
+#include "solver/sph/simulation.h"
+
+namespace twinmix::analysis {
+
+class Analysis {
+ public:
+  virtual ~Analysis() = default;
+  // Called at t = 0 and at every output time (multiples of time.output_every_s, and the end).
+  virtual void at_output(const sph::Simulation& sim) = 0;
+  // Adds this analysis' results to the run's result.json and writes its files into out_dir
+  // (may be empty: then no files are written).
+  virtual void finish(const sph::Simulation& sim, nlohmann::json& result,
+                      const std::string& out_dir) = 0;
+};
+
+// The analyses the scene's analysis group asks for, constructed at t = 0 (colours are assigned
+// then). Curves go to result["curves"] = {"t_s": [...], "volume_one": [...], "volume_two": [...]}.
+std::vector<std::unique_ptr<Analysis>> make_analyses(const scene::Scene& scene,
+                                                      const sph::Simulation& sim);
+
+}  // namespace twinmix::analysis

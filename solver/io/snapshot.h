@@ -1,0 +1,47 @@
+// Particle snapshots as HDF5 files indexed by one XDMF file, which ParaView opens directly.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solver/sph/particles.h"
+
+namespace twinmix::io {
+
+// An extra per-particle field (scalar, or vector when components = 3), length n * components.
+struct Field {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;
+};
+
+// Writes particles to `dir`: one HDF5 file per snapshot (datasets position, velocity, density,
+// pressure, kind (0 fluid, 1 wall), id, and the extra fields) and `<name>.xdmf` indexing them all
+// as a time series. Each add() rewrites the XDMF index, so a series cut short stays readable.
+class SnapshotSeries {
+ public:
+  SnapshotSeries(std::string dir, std::string name);
+  // Returns the path of the HDF5 file written.
+  std::string add(double time_s, const sph::Particles& particles, const std::vector<Field>& extra = {});
+  std::string xdmf_path() const;
+
+ private:
+  struct Entry {
+    double time_s;
+    std::string file;  // relative to dir
+    std::size_t n;
+    std::vector<std::pair<std::string, int>> fields;  // name, components
+  };
+  void write_index() const;
+
+  std::string dir_;
+  std::string name_;
+  std::vector<Entry> entries_;
+};
+
+// Reads one dataset of a snapshot back (for tests and tools): returns its values row-major and
+// sets rows and columns.
+std::vector<double> read_dataset(const std::string& h5_path, const std::string& dataset,
+                                 std::size_t& rows, std::size_t& columns);
+
+}  // namespace twinmix::io

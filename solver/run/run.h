@@ -1,0 +1,40 @@
+// One run of a scene: validate, build the particles, step to the end time with the analyses the
+// scene asks for, and report. `twinmix run` is a thin wrapper around run_scene().
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "solver/scene/scene.h"
+#include "solver/sph/setup.h"
+
+namespace twinmix::run {
+
+// Resolves the scene against the declarations and then checks what only the geometry knows
+// (periodicity, radii). The single entry point for validating a scene.
+scene::Resolution validate_scene(const nlohmann::json& user);
+
+// Builds the particles of a resolved scene (extruder or validation geometry).
+sph::Setup build_setup(const scene::Scene& scene);
+
+struct Progress {
+  double t_s = 0;
+  double end_s = 0;
+  std::size_t step = 0;
+  double wall_s = 0;
+  double eta_s = 0;
+};
+
+struct Options {
+  std::string out_dir;  // where result.json and the files of the analyses go; "" = nowhere
+  std::function<void(const Progress&)> on_progress;  // called at every output time
+};
+
+// Runs the scene to its end time. The returned result.json object holds: "scene" (resolved),
+// "status" (completed | failed | unstable), "error" (when not completed), "particles"
+// {"fluid", "wall"}, "steps", "time_s", "wall_seconds", "curves", "diagnostics",
+// "error_indicators", "warnings". Provenance is added by the caller.
+nlohmann::json run_scene(const scene::Scene& scene, const Options& options);
+
+}  // namespace twinmix::run
