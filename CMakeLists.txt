@@ -34,8 +34,15 @@ find_package(benchmark REQUIRED)
 
 # The model version goes into every run id: bump it whenever the physics changes results.
 set(TWINMIX_MODEL_VERSION "twinmix-sph-1")
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE TWINMIX_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+add_custom_target(twinmix_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/twinmix_build_info.h
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}"
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/twinmix_build_info.h
+  COMMENT "build provenance")
 
 add_subdirectory(solver)
 add_subdirectory(orchestrator)

@@ -20,6 +20,8 @@ twinmix_solver_library(twinmix_analysis analysis twinmix_sph)
 twinmix_solver_library(twinmix_validation validation twinmix_sph)
 twinmix_solver_library(twinmix_io io twinmix_sph HDF5::HDF5)
 twinmix_solver_library(twinmix_run run twinmix_geometry twinmix_analysis twinmix_validation twinmix_io)
+add_dependencies(twinmix_run twinmix_build_info)
+target_include_directories(twinmix_run PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(twinmix_scene PUBLIC TWINMIX_MODEL_VERSION="${TWINMIX_MODEL_VERSION}")
 
 add_library(twinmix_solver INTERFACE)

@@ -29,6 +29,7 @@ struct Progress {
 struct Options {
   std::string out_dir;  // where result.json and the files of the analyses go; "" = nowhere
   std::function<void(const Progress&)> on_progress;  // called at every output time
+  std::string command;  // the command line, recorded in the provenance
 };
 
 // Runs the scene to its end time. The returned result.json object holds: "scene" (resolved),

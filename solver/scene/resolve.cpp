@@ -167,7 +167,7 @@ Resolution resolve_text(const std::string& text) {
   json user;
   try {
     user = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and numbers beyond double range
     Resolution out;
     out.errors.push_back({"", std::string("malformed JSON: ") + e.what()});
     return out;

@@ -1,0 +1,122 @@
+#include "solver/run/run.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include "solver/analysis/analysis.h"
+#include "solver/geometry/extruder.h"
+#include "solver/run/provenance.h"
+#include "solver/run/stability.h"
+#include "solver/sph/simulation.h"
+#include "solver/validation/flow_geometry.h"
+
+namespace twinmix::run {
+namespace {
+
+using nlohmann::json;
+
+// Stability is checked at every output and, between outputs, every this many steps: the check
+// is one pass over the fluid, about 1 % of a step.
+constexpr std::size_t kStabilityCheckEverySteps = 50;
+
+bool is_validation_geometry(const std::string& element) {
+  return element == "channel" || element == "annulus";
+}
+
+void write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp + " (disk full?)");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+scene::Resolution validate_scene(const json& user) {
+  scene::Resolution r = scene::resolve(user);
+  if (!r.ok() || is_validation_geometry(r.scene.geometry.element)) return r;
+  for (auto& e : geometry::check_extruder(r.scene)) r.errors.push_back(std::move(e));
+  return r;
+}
+
+sph::Setup build_setup(const scene::Scene& scene) {
+  const std::string& element = scene.geometry.element;
+  if (element == "channel") return validation::build_channel(scene);
+  if (element == "annulus") return validation::build_annulus(scene);
+  return geometry::build_extruder(scene);
+}
+
+json run_scene(const scene::Scene& scene, const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  json result = {{"scene", scene.resolved}, {"started_at", utc_now()}};
+  if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
+  try {
+    sph::Setup setup = build_setup(scene);
+    result["warnings"] = setup.warnings;
+    sph::Simulation sim(scene, std::move(setup));
+    result["particles"] = {{"fluid", sim.particles().n_fluid}, {"wall", sim.particles().n_wall()}};
+    result["constants"] = {{"h_m", sim.constants().h_m},
+                           {"sound_speed_m_s", sim.constants().c_m_s},
+                           {"max_speed_m_s", sim.constants().max_speed_m_s},
+                           {"viscosity_xi", sim.constants().viscosity.xi}};
+    auto analyses = analysis::make_analyses(scene, sim);
+    for (auto& a : analyses) a->at_output(sim);
+
+    const double end_s = scene.time.end_s, every_s = scene.time.output_every_s;
+    std::optional<Instability> instability;
+    std::size_t next_output = 1;
+    while (sim.time() < end_s) {
+      const double t_output = std::min(next_output * every_s, end_s);
+      sim.step(t_output);
+      const bool at_output = sim.time() >= t_output;
+      if (at_output || sim.steps() % kStabilityCheckEverySteps == 0) {
+        instability = check_stability(sim);
+        if (instability) break;
+      }
+      if (!at_output) continue;
+      for (auto& a : analyses) a->at_output(sim);
+      ++next_output;
+      if (options.on_progress) {
+        const double wall = elapsed();
+        const double eta = sim.time() > 0 ? wall * (end_s - sim.time()) / sim.time() : 0;
+        options.on_progress({sim.time(), end_s, sim.steps(), wall, eta});
+      }
+    }
+    for (auto& a : analyses) a->finish(sim, result, options.out_dir);
+    result["status"] = instability ? "unstable" : "completed";
+    if (instability) {
+      result["instability"] = instability->to_json();
+      result["error"] = "unstable at t = " + std::to_string(instability->t_s) + " s, step " +
+                        std::to_string(instability->step) + ", particle " +
+                        std::to_string(instability->particle) + ": " + instability->what;
+    }
+    result["steps"] = sim.steps();
+    result["time_s"] = sim.time();
+  } catch (const std::exception& e) {
+    result["status"] = "failed";
+    result["error"] = e.what();
+  }
+  result["wall_seconds"] = elapsed();
+  result["finished_at"] = utc_now();
+  json provenance = process_provenance();
+  provenance["started_at"] = result["started_at"];
+  provenance["finished_at"] = result["finished_at"];
+  provenance["wall_seconds"] = result["wall_seconds"];
+  provenance["command"] = options.command;
+  result["provenance"] = provenance;
+  if (!options.out_dir.empty()) {
+    write_atomically(options.out_dir + "/result.json", result.dump(1));
+  }
+  return result;
+}
+
+}  // namespace twinmix::run

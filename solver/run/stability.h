@@ -1,0 +1,30 @@
+// Instability detection during a run: the run stops with status "unstable" and says when, where
+// and what went out of bounds.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "solver/sph/simulation.h"
+
+namespace twinmix::run {
+
+struct Instability {
+  double t_s;
+  std::size_t step;
+  std::uint32_t particle;  // id of the particle at creation
+  double x_m, y_m, z_m;
+  std::string what;  // e.g. "density deviation 0.13 exceeds 0.1"
+
+  nlohmann::json to_json() const;
+};
+
+// Bounds: every fluid value finite; |rho / rho0 - 1| below kMaxDensityDeviation (ten times the 1 %
+// that c = 10 V promises); speed below the speed of sound. Returns the first fluid particle (lowest
+// index) that breaks a bound, so the report does not depend on the thread count.
+std::optional<Instability> check_stability(const sph::Simulation& sim);
+
+inline constexpr double kMaxDensityDeviation = 0.1;
+
+}  // namespace twinmix::run

@@ -1,0 +1,60 @@
+#include <gtest/gtest.h>
+
+#include "solver/scene/parameter.h"
+
+using namespace twinmix::scene;
+
+TEST(Scene, EmptyGroupIsThePapersBaseCase) {
+  const Resolution r = resolve({{"geometry", {{"element", "kneading"}}}});
+  ASSERT_TRUE(r.ok()) << format_errors(r.errors);
+  EXPECT_EQ(r.scene.geometry.element, "kneading");
+  EXPECT_EQ(r.scene.geometry.stagger_deg, 30);
+  EXPECT_EQ(r.scene.geometry.length_mm, 75);
+  EXPECT_EQ(r.scene.resolution.dp_mm, 0.75);
+  EXPECT_EQ(r.scene.resolution.h_over_dp, 1.5);
+  EXPECT_EQ(r.scene.fluid.viscosity_pa_s, 8.9e-4);
+  EXPECT_EQ(r.scene.drive.omega_rad_s, 1.0);
+  EXPECT_EQ(r.scene.time.end_s, 60);
+  EXPECT_EQ(r.scene.geometry.sections.size(), 3u);
+  // Every declared parameter appears in the resolved scene.
+  for (const auto& p : parameters()) {
+    const auto dot = p.path.find('.');
+    EXPECT_TRUE(r.scene.resolved[p.path.substr(0, dot)].contains(p.path.substr(dot + 1))) << p.path;
+  }
+}
+
+TEST(Scene, ErrorsNameThePathAndTheReason) {
+  const Resolution r = resolve({{"geometry", {{"element", "kneeding"}, {"gap_mm", "wide"}}},
+                                {"fluid", {{"viscosity_pa_s", -1}, {"colour", 3}}},
+                                {"extras", {}}});
+  ASSERT_EQ(r.errors.size(), 5u) << format_errors(r.errors);
+  const std::string all = format_errors(r.errors);
+  EXPECT_NE(all.find("geometry.element: \"kneeding\" is not one of"), std::string::npos) << all;
+  EXPECT_NE(all.find("geometry.gap_mm: expected a number, got string"), std::string::npos) << all;
+  EXPECT_NE(all.find("fluid.viscosity_pa_s: -1 is out of range [0, 1e+06] Pa s"), std::string::npos) << all;
+  EXPECT_NE(all.find("fluid.colour: unknown key"), std::string::npos) << all;
+  EXPECT_NE(all.find("extras: unknown group"), std::string::npos) << all;
+}
+
+TEST(Scene, MalformedJsonAndWrongShapes) {
+  EXPECT_EQ(resolve_text("{\"geometry\": ").errors.at(0).path, "");
+  EXPECT_NE(resolve_text("{\"geometry\": ").errors.at(0).reason.find("malformed JSON"), std::string::npos);
+  EXPECT_FALSE(resolve_text("[1, 2]").ok());
+  EXPECT_FALSE(resolve_text("{\"geometry\": 3}").ok());
+  EXPECT_FALSE(resolve_text("{\"fluid\": {\"fill_fraction\": 1e400}}").ok());
+  EXPECT_FALSE(resolve_text("{\"fluid\": {\"fill_fraction\": 0}}").ok());
+  EXPECT_FALSE(resolve_text("{\"wall\": {\"layers\": 2.5}}").ok());
+}
+
+TEST(Scene, SectionsAreChecked) {
+  const Resolution r = resolve(
+      {{"geometry", {{"element", "combined"}, {"sections", {{{"element", "screw"}, {"length_mm", -3}, {"pitch", 1}}}}}}});
+  const std::string all = format_errors(r.errors);
+  EXPECT_NE(all.find("geometry.sections[0].length_mm"), std::string::npos) << all;
+  EXPECT_NE(all.find("geometry.sections[0].pitch: unknown key"), std::string::npos) << all;
+}
+
+TEST(Scene, MarkdownTableListsEveryParameter) {
+  const std::string md = parameters_markdown();
+  for (const auto& p : parameters()) EXPECT_NE(md.find("`" + p.path + "`"), std::string::npos);
+}
