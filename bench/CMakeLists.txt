@@ -2,4 +2,5 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 if(bench_sources)
   add_executable(twinmix_bench ${bench_sources})
   target_link_libraries(twinmix_bench PRIVATE twinmix_solver benchmark::benchmark)
+  target_include_directories(twinmix_bench PRIVATE ${CMAKE_SOURCE_DIR})
 endif()

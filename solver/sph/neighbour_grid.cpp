@@ -17,10 +17,10 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
   for (int a = 0; a < 3; ++a) {
     if (domain.periodic[a]) {
       lo_[a] = domain.lo[a];
-      n_[a] = static_cast<std::int32_t>(std::floor(domain.length(a) / radius));
-      if (n_[a] < 3) {
+      n_[a] = static_cast<std::int32_t>(std::floor(domain.length(a) * kReach / radius));
+      if (n_[a] < 2 * kReach + 1) {
         throw std::invalid_argument(std::string("periodic length along ") + kAxis[a] +
-                                    " must hold at least three cells of 2h");
+                                    " must be at least 2.5 times the interaction radius 2h");
       }
       cell_size_[a] = domain.length(a) / n_[a];
       continue;
@@ -29,8 +29,8 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
     for (double v : *coord[a]) lo = std::min(lo, v), hi = std::max(hi, v);
     if (n == 0) lo = hi = 0;
     lo_[a] = lo;
-    cell_size_[a] = radius;
-    const double cells = std::floor((hi - lo) / radius) + 1;
+    cell_size_[a] = radius / kReach;
+    const double cells = std::floor((hi - lo) / cell_size_[a]) + 1;
     constexpr double kMaxCellsPerAxis = 1 << 20;
     if (!(cells <= kMaxCellsPerAxis)) {
       throw std::invalid_argument(std::string("particles spread too far along ") + kAxis[a] +
@@ -58,6 +58,10 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
   order_.resize(n);
   std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  sx_.resize(n), sy_.resize(n), sz_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    sx_[k] = ps.x[order_[k]], sy_[k] = ps.y[order_[k]], sz_[k] = ps.z[order_[k]];
+  }
 }
 
 }  // namespace twinmix::sph

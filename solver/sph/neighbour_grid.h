@@ -1,7 +1,10 @@
-// Cell-linked list with cells no smaller than the interaction radius 2h (x-fastest numbering).
-// Every particle visits its 27 surrounding cells in one fixed order and the particles of a cell
-// in ascending index, so each particle's sums are accumulated in the same order whatever the
-// number of threads: results are bit-for-bit reproducible.
+// Cell-linked list with cells of half the interaction radius, numbered x-fastest, so that the
+// 5 x 5 x 5 stencil around a particle is 25 runs of contiguous cells. The grid keeps a copy of the
+// positions in cell order, which the distance tests stream through.
+//
+// Every particle visits the runs of its stencil in one fixed order and the particles of a run in
+// cell order (ascending index within a cell), so each particle's sums are accumulated in the same
+// order whatever the number of threads: results are bit-for-bit reproducible.
 #pragma once
 
 #include <array>
@@ -15,8 +18,10 @@ namespace twinmix::sph {
 
 class NeighbourGrid {
  public:
+  static constexpr int kReach = 2;  // cells per radius: the stencil spans -2..2 cells per axis
+
   // Sorts all particles into cells. Throws std::invalid_argument if a periodic axis holds fewer
-  // than three cells (the 27-cell stencil would then visit an image twice).
+  // than 2 kReach + 1 cells (the stencil would then visit an image twice).
   void build(const Particles& particles, const Domain& domain, double radius);
 
   // Calls f(j, dx, dy, dz, r2) for every particle j != i within the radius of particle i, where
@@ -26,24 +31,25 @@ class NeighbourGrid {
     const double xi = ps.x[i], yi = ps.y[i], zi = ps.z[i];
     const std::int32_t c = cell_of_[i];
     const std::int32_t cx = c % n_[0], cy = (c / n_[0]) % n_[1], cz = c / (n_[0] * n_[1]);
-    for (int oz = -1; oz <= 1; ++oz) {
-      const std::int32_t kz = neighbour_index(2, cz + oz);
+    for (int oz = -kReach; oz <= kReach; ++oz) {
+      double shift_z;
+      const std::int32_t kz = neighbour_index(2, cz + oz, shift_z);
       if (kz < 0) continue;
-      for (int oy = -1; oy <= 1; ++oy) {
-        const std::int32_t ky = neighbour_index(1, cy + oy);
+      for (int oy = -kReach; oy <= kReach; ++oy) {
+        double shift_y;
+        const std::int32_t ky = neighbour_index(1, cy + oy, shift_y);
         if (ky < 0) continue;
-        for (int ox = -1; ox <= 1; ++ox) {
-          const std::int32_t kx = neighbour_index(0, cx + ox);
-          if (kx < 0) continue;
-          const std::int32_t cell = kx + n_[0] * (ky + n_[1] * kz);
-          for (std::int32_t s = start_[cell]; s < start_[cell + 1]; ++s) {
-            const std::uint32_t j = order_[s];
-            if (j == i) continue;
-            const double dx = domain_.wrap_delta(0, xi - ps.x[j]);
-            const double dy = domain_.wrap_delta(1, yi - ps.y[j]);
-            const double dz = domain_.wrap_delta(2, zi - ps.z[j]);
+        const std::int32_t row = n_[0] * (ky + n_[1] * kz);
+        Segment seg[2];
+        const int segments = row_segments(cx, seg);
+        const double ry = yi + shift_y, rz = zi + shift_z;
+        for (int s = 0; s < segments; ++s) {
+          const double rx = xi + seg[s].shift;
+          const std::int32_t end = start_[row + seg[s].last + 1];
+          for (std::int32_t k = start_[row + seg[s].first]; k < end; ++k) {
+            const double dx = rx - sx_[k], dy = ry - sy_[k], dz = rz - sz_[k];
             const double r2 = dx * dx + dy * dy + dz * dz;
-            if (r2 < radius2_) f(j, dx, dy, dz, r2);
+            if (r2 < radius2_ && order_[k] != i) f(std::size_t(order_[k]), dx, dy, dz, r2);
           }
         }
       }
@@ -51,12 +57,44 @@ class NeighbourGrid {
   }
 
   std::array<std::int32_t, 3> cells() const { return n_; }
+  // Particle indices in cell order (fluid and walls mixed).
+  const std::vector<std::uint32_t>& cell_order() const { return order_; }
 
  private:
-  std::int32_t neighbour_index(int axis, std::int32_t k) const {
+  struct Segment {
+    std::int32_t first, last;  // cell range along x within the row, inclusive
+    double shift;              // periodic image offset added to x_i
+  };
+
+  // Cell index along an axis for a stencil offset, and the periodic image shift; -1 if outside.
+  std::int32_t neighbour_index(int axis, std::int32_t k, double& shift) const {
+    shift = 0;
     if (k >= 0 && k < n_[axis]) return k;
     if (!domain_.periodic[axis]) return -1;
+    shift = k < 0 ? domain_.length(axis) : -domain_.length(axis);
     return k < 0 ? k + n_[axis] : k - n_[axis];
+  }
+
+  // The x range cx - kReach .. cx + kReach as at most two contiguous runs of cells.
+  int row_segments(std::int32_t cx, Segment seg[2]) const {
+    std::int32_t lo = cx - kReach, hi = cx + kReach;
+    if (!domain_.periodic[0]) {
+      seg[0] = {std::max(lo, 0), std::min(hi, n_[0] - 1), 0.0};
+      return 1;
+    }
+    const double L = domain_.length(0);
+    if (lo < 0) {
+      seg[0] = {lo + n_[0], n_[0] - 1, L};
+      seg[1] = {0, hi, 0.0};
+      return 2;
+    }
+    if (hi >= n_[0]) {
+      seg[0] = {lo, n_[0] - 1, 0.0};
+      seg[1] = {0, hi - n_[0], -L};
+      return 2;
+    }
+    seg[0] = {lo, hi, 0.0};
+    return 1;
   }
 
   Domain domain_;
@@ -67,6 +105,7 @@ class NeighbourGrid {
   std::vector<std::int32_t> cell_of_;  // cell of each particle
   std::vector<std::int32_t> start_;    // first slot of each cell in order_, plus an end marker
   std::vector<std::uint32_t> order_;   // particle indices sorted by cell, stable
+  std::vector<double> sx_, sy_, sz_;   // positions in cell order
 };
 
 }  // namespace twinmix::sph

@@ -1,6 +1,8 @@
 #include "solver/sph/particles.h"
 
+#include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 namespace twinmix::sph {
 
@@ -30,6 +32,17 @@ void Particles::finalise() {
   nx = nx0, ny = ny0, nz = nz0;
   wax.assign(nw, 0), way.assign(nw, 0), waz.assign(nw, 0);
   ux.assign(nw, 0), uy.assign(nw, 0), uz.assign(nw, 0);
+}
+
+void Particles::reorder_fluid(const std::vector<std::uint32_t>& old_index) {
+  auto permute = [&](auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    std::vector<T> moved(n_fluid);
+    for (std::size_t k = 0; k < n_fluid; ++k) moved[k] = field[old_index[k]];
+    std::copy(moved.begin(), moved.end(), field.begin());
+  };
+  for (auto* f : {&x, &y, &z, &vx, &vy, &vz, &rho, &p, &mass, &ax, &ay, &az, &drho}) permute(*f);
+  permute(id);
 }
 
 }  // namespace twinmix::sph

@@ -39,6 +39,8 @@ struct Particles {
                 double density, std::uint16_t body_index);
   // Resizes the per-kind arrays after all particles are added; fluid must be added first.
   void finalise();
+  // Puts fluid particle old_index[k] at position k, for every fluid array (walls stay).
+  void reorder_fluid(const std::vector<std::uint32_t>& old_index);
 };
 
 }  // namespace twinmix::sph

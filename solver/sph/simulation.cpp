@@ -36,11 +36,24 @@ void Simulation::step(double t_stop) {
 
 void Simulation::evaluate_rates() {
   grid_.build(particles_, setup_.domain, constants_.kernel.support());
+  if (steps_ % kReorderEverySteps == 0) {
+    sort_fluid_by_cell();
+    grid_.build(particles_, setup_.domain, constants_.kernel.support());
+  }
   update_pressure(particles_, constants_);
   if (constants_.wall_model == WallModel::Adami2012) {
     extrapolate_walls_adami(particles_, grid_, constants_);
   }
   compute_fluid_rates(particles_, grid_, constants_, new_rates_);
+}
+
+void Simulation::sort_fluid_by_cell() {
+  std::vector<std::uint32_t> old_index;
+  old_index.reserve(particles_.n_fluid);
+  for (std::uint32_t j : grid_.cell_order()) {
+    if (particles_.is_fluid(j)) old_index.push_back(j);
+  }
+  particles_.reorder_fluid(old_index);
 }
 
 void Simulation::kick(double dt) {

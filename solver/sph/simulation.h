@@ -31,6 +31,10 @@ class Simulation {
   void kick(double dt);   // v += dt a, rho += dt drho (fluid)
   void drift(double dt);  // x += dt v (fluid), wrapped into the periodic box
   void correct(double half_dt);
+  // Stores the fluid in cell order so that neighbours are near in memory; particles keep their id.
+  void sort_fluid_by_cell();
+
+  static constexpr std::size_t kReorderEverySteps = 20;
 
   Setup setup_;  // bodies and domain; its particles are moved into particles_
   Particles particles_;

@@ -88,7 +88,7 @@ TEST(Periodic, NeighboursAcrossTheBoundary) {
     ++found;
   });
   EXPECT_EQ(found, 1);
-  EXPECT_THROW(grid.build(ps, d, 0.4), std::invalid_argument);  // fewer than 3 cells
+  EXPECT_THROW(grid.build(ps, d, 0.45), std::invalid_argument);  // fewer than 5 half-radius cells
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveTheSameBits) {
