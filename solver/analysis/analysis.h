@@ -26,7 +26,10 @@ class Analysis {
 
 // The analyses the scene's analysis group asks for, constructed at t = 0 (colours are assigned
 // then). Curves go to result["curves"] = {"t_s": [...], "volume_one": [...], "volume_two": [...]}.
+// out_dir: where analyses that write during the run (snapshots) put their files; when empty they
+// keep their data in memory until finish(). The error indicators are always included.
 std::vector<std::unique_ptr<Analysis>> make_analyses(const scene::Scene& scene,
-                                                      const sph::Simulation& sim);
+                                                      const sph::Simulation& sim,
+                                                      const std::string& out_dir = {});
 
 }  // namespace twinmix::analysis

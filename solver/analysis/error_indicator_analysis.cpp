@@ -1,0 +1,56 @@
+#include "solver/analysis/error_indicator_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/analysis/error_indicators.h"
+#include "solver/analysis/fill_profile.h"
+
+namespace twinmix::analysis {
+namespace {
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+ErrorIndicatorAnalysis::ErrorIndicatorAnalysis(const sph::Simulation& sim)
+    : mass0_kg_(fluid_mass(sim.particles())),
+      volume0_m3_(fluid_volume(sim.particles())),
+      fluid0_(sim.particles().n_fluid) {}
+
+void ErrorIndicatorAnalysis::at_output(const sph::Simulation& sim) {
+  const sph::Particles& ps = sim.particles();
+  last_output_s_ = sim.time();
+  max_density_deviation_ =
+      std::max(max_density_deviation_, max_density_deviation(ps, sim.constants().rho0_kg_m3));
+  const double dv = std::abs(fluid_volume(ps) / volume0_m3_ - 1);
+  if (std::isfinite(dv)) max_volume_change_ = std::max(max_volume_change_, dv);
+  if (count_non_finite(ps) > 0) return;  // the neighbour grid needs finite positions
+  const SolidPenetration p = count_fluid_in_solids(ps, sim.domain(), sim.constants().dp_m);
+  last_inside_ = p.inside, last_escaped_ = p.escaped;
+  max_inside_ = std::max(max_inside_, p.inside), max_escaped_ = std::max(max_escaped_, p.escaped);
+}
+
+void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result,
+                                    const std::string&) {
+  const sph::Particles& ps = sim.particles();
+  const double rho0 = sim.constants().rho0_kg_m3;
+  const double final_deviation = max_density_deviation(ps, rho0);
+  result["error_indicators"] = {
+      {"max_density_deviation", std::max(max_density_deviation_, final_deviation)},
+      {"final_density_deviation", final_deviation},
+      {"mass_relative_change", number_or_null(fluid_mass(ps) / mass0_kg_ - 1)},
+      {"fluid_particles_lost", static_cast<long long>(fluid0_) - static_cast<long long>(ps.n_fluid)},
+      {"max_volume_relative_change", max_volume_change_},
+      {"final_volume_relative_change", number_or_null(fluid_volume(ps) / volume0_m3_ - 1)},
+      {"max_particles_inside_solid", max_inside_},
+      {"final_particles_inside_solid", last_inside_},
+      {"max_particles_escaped", max_escaped_},
+      {"final_particles_escaped", last_escaped_},
+      {"last_checked_s", last_output_s_},
+      {"non_finite_particles", count_non_finite(ps)},
+      {"inside_solid_test", "nearest wall particle within dp, fluid behind its tangent plane by more "
+                            "than 0.1 dp; escaped: more than dp outside the wall box along a non-periodic axis"}};
+}
+
+}  // namespace twinmix::analysis

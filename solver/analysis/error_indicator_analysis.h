@@ -1,0 +1,25 @@
+// The run's own error indicators, gathered at every output (always on; a few passes over the
+// fluid per output): result["error_indicators"].
+#pragma once
+
+#include "solver/analysis/analysis.h"
+
+namespace twinmix::analysis {
+
+class ErrorIndicatorAnalysis : public Analysis {
+ public:
+  explicit ErrorIndicatorAnalysis(const sph::Simulation& sim);
+  void at_output(const sph::Simulation& sim) override;
+  void finish(const sph::Simulation& sim, nlohmann::json& result, const std::string& out_dir) override;
+
+ private:
+  double mass0_kg_, volume0_m3_;
+  std::size_t fluid0_;
+  double max_density_deviation_ = 0;
+  double max_volume_change_ = 0;  // max |V / V0 - 1|
+  std::size_t max_inside_ = 0, max_escaped_ = 0;
+  std::size_t last_inside_ = 0, last_escaped_ = 0;
+  double last_output_s_ = 0;
+};
+
+}  // namespace twinmix::analysis

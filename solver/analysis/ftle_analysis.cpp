@@ -1,0 +1,75 @@
+#include "solver/analysis/ftle_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/analysis/fluid_set.h"
+
+namespace twinmix::analysis {
+namespace {
+
+// A window closes at an output within this fraction of T before its nominal end (round-off).
+constexpr double kWindowEndTolerance = 1e-9;
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+FtleAnalysis::FtleAnalysis(const scene::Scene& scene, const sph::Simulation& sim)
+    : window_s_(scene.analysis.value("ftle_window_s", 0.0)),
+      radius_m_(sim.constants().kernel.support()) {
+  tracker_.reset(sim.particles());
+  start_s_ = last_s_ = sim.time();
+}
+
+void FtleAnalysis::at_output(const sph::Simulation& sim) {
+  tracker_.advance(sim.particles(), sim.domain(), sim.time() - last_s_);
+  last_s_ = sim.time();
+  const double elapsed = sim.time() - start_s_;
+  if (elapsed > 0 && elapsed >= window_s_ * (1 - kWindowEndTolerance)) close_window(sim);
+}
+
+void FtleAnalysis::close_window(const sph::Simulation& sim) {
+  const double T = sim.time() - start_s_;
+  const std::size_t n = tracker_.dx().size();
+  sph::Particles start;  // slot order: index = identity
+  start.x = tracker_.start_x(), start.y = tracker_.start_y(), start.z = tracker_.start_z();
+  start.n_fluid = n;
+  field_ = ftle_field(start, sim.domain(), tracker_.dx(), tracker_.dy(), tracker_.dz(), T, radius_m_);
+  field_x_ = std::move(start.x), field_y_ = std::move(start.y), field_z_ = std::move(start.z);
+  field_start_s_ = start_s_, field_end_s_ = sim.time();
+
+  Window w{start_s_, sim.time(), 0, 0, -INFINITY, 0, -INFINITY};
+  for (std::size_t s = 0; s < n; ++s) {
+    if (std::isnan(field_.sigma[s])) continue;
+    ++w.fitted;
+    w.mean += field_.sigma[s], w.max = std::max(w.max, field_.sigma[s]);
+    w.mean_eq11 += field_.sigma_eq11[s], w.max_eq11 = std::max(w.max_eq11, field_.sigma_eq11[s]);
+  }
+  if (w.fitted > 0) w.mean /= double(w.fitted), w.mean_eq11 /= double(w.fitted);
+  windows_.push_back(w);
+  tracker_.reset(sim.particles());
+  start_s_ = sim.time();
+}
+
+void FtleAnalysis::finish(const sph::Simulation&, nlohmann::json& result, const std::string&) {
+  nlohmann::json windows = nlohmann::json::array();
+  for (const Window& w : windows_) {
+    const bool any = w.fitted > 0;
+    windows.push_back({{"t_start_s", w.start_s},
+                       {"t_end_s", w.end_s},
+                       {"fitted_particles", w.fitted},
+                       {"mean_1_s", any ? number_or_null(w.mean) : nlohmann::json()},
+                       {"max_1_s", any ? number_or_null(w.max) : nlohmann::json()},
+                       {"mean_eq11_1_s", any ? number_or_null(w.mean_eq11) : nlohmann::json()},
+                       {"max_eq11_1_s", any ? number_or_null(w.max_eq11) : nlohmann::json()}});
+  }
+  result["diagnostics"]["ftle"] = {
+      {"window_s", window_s_},
+      {"fit_radius_m", radius_m_},
+      {"method", "least-squares F over neighbours within 2h at the window start (eqs. 12-14); "
+                 "sigma = ln(largest singular value of F) / T; eq11 = ln(max |eig F|) / T"},
+      {"windows", windows}};
+}
+
+}  // namespace twinmix::analysis

@@ -1,0 +1,74 @@
+#include "solver/analysis/mixing_analysis.h"
+
+#include <cmath>
+#include <limits>
+
+#include "solver/analysis/fluid_set.h"
+#include "solver/analysis/mixing_measure.h"
+
+namespace twinmix::analysis {
+namespace {
+
+constexpr double kDefaultLengthOverH = 2.0;  // L = 2h, the paper's section 3
+
+// Colour 1 for the particles of the volume, 0 for the rest (U = 2, section 4), by index, and the
+// indices of the volume's particles.
+ColourField colours_of(const std::vector<std::uint8_t>& member, const std::vector<std::uint32_t>& slot,
+                       std::vector<std::uint32_t>& in_volume) {
+  ColourField field{std::vector<std::uint16_t>(slot.size()), 2};
+  in_volume.clear();
+  for (std::size_t i = 0; i < slot.size(); ++i) {
+    field.colour[i] = member[slot[i]];
+    if (member[slot[i]]) in_volume.push_back(static_cast<std::uint32_t>(i));
+  }
+  return field;
+}
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+MixingAnalysis::MixingAnalysis(const scene::Scene& scene, const sph::Simulation& sim)
+    : length_m_(scene.analysis.value("mixing_length_over_h", kDefaultLengthOverH) *
+                sim.constants().h_m),
+      volumes_(mark_tracked_volumes(sim.particles())) {}
+
+void MixingAnalysis::at_output(const sph::Simulation& sim) {
+  const sph::Particles fluid = fluid_positions(sim.particles());
+  const std::vector<std::uint32_t> slot = fluid_slots(sim.particles());
+  sph::NeighbourGrid grid;
+  grid.build(fluid, sim.domain(), inclusive_radius(length_m_));
+  auto evaluate = [&](const std::vector<std::uint8_t>& member, std::vector<double>& local) {
+    std::vector<std::uint32_t> at;
+    const ColourField field = colours_of(member, slot, at);
+    const std::vector<double> m = local_mixing(fluid, grid, field, at);
+    local.assign(slot.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t k = 0; k < at.size(); ++k) local[slot[at[k]]] = m[k];
+    return ordered_mean(m);
+  };
+  t_s_.push_back(sim.time());
+  mean_one_.push_back(evaluate(volumes_.one, local_one_));
+  mean_two_.push_back(evaluate(volumes_.two, local_two_));
+}
+
+void MixingAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result, const std::string&) {
+  nlohmann::json one = nlohmann::json::array(), two = nlohmann::json::array();
+  for (std::size_t k = 0; k < t_s_.size(); ++k) {
+    one.push_back(number_or_null(mean_one_[k]));
+    two.push_back(number_or_null(mean_two_[k]));
+  }
+  result["curves"] = {{"t_s", t_s_}, {"volume_one", one}, {"volume_two", two}};
+  std::size_t n_one = 0, n_two = 0;
+  for (std::size_t s = 0; s < volumes_.one.size(); ++s) n_one += volumes_.one[s], n_two += volumes_.two[s];
+  result["diagnostics"]["mixing"] = {
+      {"length_m", length_m_},
+      {"length_over_h", length_m_ / sim.constants().h_m},
+      {"colours", 2},
+      {"volume_one_particles", n_one},
+      {"volume_two_particles", n_two},
+      {"fluid_particles", volumes_.one.size()},
+      {"reading", "eq. (8) with unit colour-ratio vectors, averaged over the volume's particles "
+                  "(docs/paper-notes.md)"}};
+}
+
+}  // namespace twinmix::analysis

@@ -1,0 +1,160 @@
+// The analyses of a short run driven as the run loop drives them: curves, diagnostics, error
+// indicators, section files, and a snapshot series read back through its XDMF index and HDF5.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "solver/analysis/analysis.h"
+#include "solver/io/snapshot.h"
+#include "solver/scene/scene.h"
+#include "solver/sph/simulation.h"
+
+using namespace twinmix;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kDp = 0.75e-3;
+constexpr int kN = 16;  // 12 mm periodic box
+constexpr double kSpeed = 0.025;
+
+// A fully periodic box of fluid around x = 0 and over z = 30 .. 42 mm, in a smooth periodic
+// (ABC-like) flow, so that both tracked volumes are cut by it.
+sph::Setup flow_box() {
+  sph::Setup s;
+  const double L = kN * kDp;
+  s.domain.lo = {-L / 2, -L / 2, 30e-3};
+  s.domain.hi = {L / 2, L / 2, 30e-3 + L};
+  s.domain.periodic = {true, true, true};
+  const double k = 2 * M_PI / L, rho0 = 1000;
+  for (int c = 0; c < kN; ++c)
+    for (int b = 0; b < kN; ++b)
+      for (int a = 0; a < kN; ++a) {
+        const double x = s.domain.lo[0] + (a + 0.5) * kDp, y = s.domain.lo[1] + (b + 0.5) * kDp,
+                     z = s.domain.lo[2] + (c + 0.5) * kDp;
+        s.particles.add_fluid(x, y, z, rho0 * kDp * kDp * kDp, rho0);
+        const std::size_t i = s.particles.size() - 1;
+        s.particles.vx[i] = kSpeed * std::sin(k * z);
+        s.particles.vy[i] = kSpeed * std::sin(k * x);
+        s.particles.vz[i] = kSpeed * std::sin(k * y);
+      }
+  s.max_speed_m_s = kSpeed;
+  return s;
+}
+
+scene::Scene scene_with(const json& analysis, const std::string& element = "kneading") {
+  const auto r = scene::resolve({{"geometry", {{"element", element}}},
+                                 {"fluid", {{"viscosity_pa_s", 1e-3}}},
+                                 {"resolution", {{"dp_mm", kDp * 1e3}}},
+                                 {"time", {{"end_s", 0.04}, {"output_every_s", 0.01}}},
+                                 {"analysis", analysis}});
+  EXPECT_TRUE(r.ok()) << scene::format_errors(r.errors);
+  return r.scene;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Drives the analyses like solver/run/run.cpp: at t = 0, at every output, then finish.
+json run(const scene::Scene& sc, const std::string& out_dir, std::vector<double>& x0_by_id) {
+  sph::Setup setup = flow_box();
+  x0_by_id = setup.particles.x;  // identity = index at creation
+  sph::Simulation sim(sc, std::move(setup));
+  auto analyses = analysis::make_analyses(sc, sim, out_dir);
+  for (auto& a : analyses) a->at_output(sim);
+  for (int k = 1; k * sc.time.output_every_s <= sc.time.end_s + 1e-12; ++k) {
+    const double t = k * sc.time.output_every_s;
+    while (sim.time() < t) sim.step(t);
+    for (auto& a : analyses) a->at_output(sim);
+  }
+  json result;
+  for (auto& a : analyses) a->finish(sim, result, out_dir);
+  return result;
+}
+
+}  // namespace
+
+TEST(Pipeline, NoAnalysisAskedMeansOnlyTheErrorIndicators) {
+  sph::Simulation sim(scene_with(json::object(), "channel"), flow_box());
+  EXPECT_EQ(analysis::make_analyses(scene_with(json::object(), "channel"), sim).size(), 1u);
+  EXPECT_EQ(analysis::make_analyses(scene_with({{"mixing", false}}), sim).size(), 1u);
+  EXPECT_EQ(analysis::make_analyses(scene_with(json::object()), sim).size(), 2u);  // + mixing
+}
+
+TEST(Pipeline, ShortRunWritesCurvesDiagnosticsSectionsAndSnapshots) {
+  const std::string out = ::testing::TempDir() + "twinmix_analysis_pipeline";
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  const scene::Scene sc = scene_with({{"ftle_window_s", 0.02},
+                                      {"sections_z_mm", {36.0}},
+                                      {"fill_profile_bins", 4},
+                                      {"snapshot_times_s", {0.0, 0.025}}});
+  std::vector<double> x0_by_id;
+  const json result = run(sc, out, x0_by_id);
+
+  // Curves at t = 0 and each of the four outputs.
+  const json& curves = result.at("curves");
+  ASSERT_EQ(curves.at("t_s").size(), 5u);
+  for (const char* volume : {"volume_one", "volume_two"}) {
+    ASSERT_EQ(curves.at(volume).size(), 5u);
+    for (const json& m : curves.at(volume)) {
+      EXPECT_GE(m.get<double>(), 0);
+      EXPECT_LE(m.get<double>(), 1);
+    }
+  }
+  // Volume One is half of the box: at t = 0 only the particles near its two faces contribute.
+  EXPECT_LT(curves["volume_one"][0].get<double>(), 0.5 * 6.0 / 8.0);
+
+  const json& e = result.at("error_indicators");
+  EXPECT_EQ(e.at("max_particles_inside_solid"), 0);
+  EXPECT_EQ(e.at("mass_relative_change"), 0.0);
+  EXPECT_LT(e.at("max_density_deviation").get<double>(), 0.05);
+
+  const json& d = result.at("diagnostics");
+  ASSERT_EQ(d.at("ftle").at("windows").size(), 2u);
+  EXPECT_GT(d["ftle"]["windows"][0].at("fitted_particles").get<int>(), 4000);
+  ASSERT_EQ(d.at("sections").size(), 1u);
+  const json& section = d["sections"][0];
+  EXPECT_GT(section.at("peak_in_plane_speed_mm_s").get<double>(), 0);
+  EXPECT_LT(section.at("peak_in_plane_speed_mm_s").get<double>(), std::sqrt(2.0) * kSpeed * 1e3);
+  for (const json& f : section.at("files")) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f.get<std::string>())) << f;
+  }
+  // The box is full at every output; the fill profile says so.
+  for (const json& row : d.at("fill_profile").at("fraction")) {
+    for (const json& f : row) EXPECT_NEAR(f.get<double>(), 1, 0.02);
+  }
+
+  // Two snapshots, at t = 0 and at the first output after 0.025 s.
+  const json& snaps = d.at("snapshots");
+  ASSERT_EQ(snaps.at("written").size(), 2u);
+  EXPECT_NEAR(snaps["written"][1].at("t_s").get<double>(), 0.03, 1e-12);
+  const std::string xdmf = read_text(out + "/" + snaps.at("xdmf").get<std::string>());
+  for (const char* needle : {"CollectionType=\"Temporal\"", "particles_00000.h5:/position",
+                             "particles_00001.h5:/volume_one", "/ftle<", "/mixing_volume_two<",
+                             "Time Value=\"0.03\""}) {
+    EXPECT_NE(xdmf.find(needle), std::string::npos) << needle;
+  }
+  const std::string h5 = out + "/" + snaps["written"][1].at("file").get<std::string>();
+  std::size_t rows = 0, cols = 0;
+  const std::vector<double> position = io::read_dataset(h5, "position", rows, cols);
+  EXPECT_EQ(rows, std::size_t(kN * kN * kN));
+  EXPECT_EQ(cols, 3u);
+  const std::vector<double> id = io::read_dataset(h5, "id", rows, cols);
+  const std::vector<double> one = io::read_dataset(h5, "volume_one", rows, cols);
+  const std::vector<double> ftle = io::read_dataset(h5, "ftle", rows, cols);
+  ASSERT_EQ(one.size(), id.size());
+  std::size_t finite_ftle = 0;
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    ASSERT_EQ(one[i], x0_by_id[std::size_t(id[i])] < 0 ? 1.0 : 0.0) << "row " << i;
+    finite_ftle += std::isfinite(ftle[i]);
+  }
+  EXPECT_EQ(finite_ftle, id.size());  // a full periodic box: every fit succeeds
+}
