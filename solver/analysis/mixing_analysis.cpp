@@ -11,19 +11,6 @@ namespace {
 
 constexpr double kDefaultLengthOverH = 2.0;  // L = 2h, the paper's section 3
 
-// Colour 1 for the particles of the volume, 0 for the rest (U = 2, section 4), by index, and the
-// indices of the volume's particles.
-ColourField colours_of(const std::vector<std::uint8_t>& member, const std::vector<std::uint32_t>& slot,
-                       std::vector<std::uint32_t>& in_volume) {
-  ColourField field{std::vector<std::uint16_t>(slot.size()), 2};
-  in_volume.clear();
-  for (std::size_t i = 0; i < slot.size(); ++i) {
-    field.colour[i] = member[slot[i]];
-    if (member[slot[i]]) in_volume.push_back(static_cast<std::uint32_t>(i));
-  }
-  return field;
-}
-
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 }  // namespace
@@ -38,17 +25,20 @@ void MixingAnalysis::at_output(const sph::Simulation& sim) {
   const std::vector<std::uint32_t> slot = fluid_slots(sim.particles());
   sph::NeighbourGrid grid;
   grid.build(fluid, sim.domain(), inclusive_radius(length_m_));
-  auto evaluate = [&](const std::vector<std::uint8_t>& member, std::vector<double>& local) {
-    std::vector<std::uint32_t> at;
-    const ColourField field = colours_of(member, slot, at);
-    const std::vector<double> m = local_mixing(fluid, grid, field, at);
+  // Bit 0: Volume One, bit 1: Volume Two (each U = 2: the volume and the rest, section 4).
+  std::vector<std::uint8_t> member(slot.size());
+  for (std::size_t i = 0; i < slot.size(); ++i) {
+    member[i] = static_cast<std::uint8_t>(volumes_.one[slot[i]] | (volumes_.two[slot[i]] << 1));
+  }
+  const std::vector<VolumeMixing> v = local_mixing_volumes(fluid, grid, member, 2);
+  auto by_id = [&](const VolumeMixing& vm, std::vector<double>& local) {
     local.assign(slot.size(), std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t k = 0; k < at.size(); ++k) local[slot[at[k]]] = m[k];
-    return ordered_mean(m);
+    for (std::size_t k = 0; k < vm.at.size(); ++k) local[slot[vm.at[k]]] = vm.m[k];
+    return ordered_mean(vm.m);
   };
   t_s_.push_back(sim.time());
-  mean_one_.push_back(evaluate(volumes_.one, local_one_));
-  mean_two_.push_back(evaluate(volumes_.two, local_two_));
+  mean_one_.push_back(by_id(v[0], local_one_));
+  mean_two_.push_back(by_id(v[1], local_two_));
 }
 
 void MixingAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result, const std::string&) {

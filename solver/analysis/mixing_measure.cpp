@@ -33,10 +33,9 @@ double mixing_minimum(const std::vector<double>& unit_global) {
 }
 
 // Eq. (8) with s_g . s_g = 1.
-double mixing_value(const std::vector<double>& local_counts, const std::vector<double>& unit_global,
-                    double m_min) {
+double mixing_value(const double* local_counts, const std::vector<double>& unit_global, double m_min) {
   double dot = 0, norm2 = 0;
-  for (std::size_t k = 0; k < local_counts.size(); ++k) {
+  for (std::size_t k = 0; k < unit_global.size(); ++k) {
     dot += local_counts[k] * unit_global[k];
     norm2 += local_counts[k] * local_counts[k];
   }
@@ -74,6 +73,51 @@ std::vector<double> local_mixing(const sph::Particles& ps, const sph::NeighbourG
     }
   }
   return m;
+}
+
+std::vector<VolumeMixing> local_mixing_volumes(const sph::Particles& ps,
+                                               const sph::NeighbourGrid& grid,
+                                               const std::vector<std::uint8_t>& member, int volumes) {
+  if (volumes < 1 || volumes > kMaxVolumes) throw std::invalid_argument("mixing measure: 1 to 8 volumes");
+  if (member.size() != ps.size()) throw std::invalid_argument("mixing measure: one mask per particle");
+  const std::size_t n = ps.size();
+  std::vector<std::vector<double>> s_g(volumes);
+  std::vector<double> m_min(volumes);
+  std::vector<VolumeMixing> out(volumes);
+  for (int k = 0; k < volumes; ++k) {
+    double in = 0;
+    for (std::uint8_t bits : member) in += (bits >> k) & 1;
+    s_g[k] = unit_ratio({double(n) - in, in});
+    m_min[k] = mixing_minimum(s_g[k]);
+  }
+  std::vector<std::uint32_t> any;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (member[i]) any.push_back(static_cast<std::uint32_t>(i));
+  }
+  std::vector<std::vector<double>> m(volumes, std::vector<double>(n));
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::size_t a = 0; a < any.size(); ++a) {
+    const std::size_t i = any[a];
+    int in[kMaxVolumes] = {};
+    int total = 1;  // the particle itself
+    for (int k = 0; k < volumes; ++k) in[k] = (member[i] >> k) & 1;
+    grid.for_each_neighbour(ps, i, [&](std::size_t j, double, double, double, double) {
+      ++total;
+      const std::uint8_t bits = member[j];
+      for (int k = 0; k < volumes; ++k) in[k] += (bits >> k) & 1;
+    });
+    for (int k = 0; k < volumes; ++k) {
+      if (!((member[i] >> k) & 1)) continue;
+      const double counts[2] = {double(total - in[k]), double(in[k])};
+      m[k][i] = mixing_value(counts, s_g[k], m_min[k]);
+    }
+  }
+  for (int k = 0; k < volumes; ++k) {
+    for (std::uint32_t i : any) {
+      if ((member[i] >> k) & 1) out[k].at.push_back(i), out[k].m.push_back(m[k][i]);
+    }
+  }
+  return out;
 }
 
 double ordered_mean(const std::vector<double>& values) {

@@ -26,9 +26,12 @@ std::vector<double> unit_ratio(const std::vector<double>& counts);
 // M_min of eq. (8) for unit ratio vectors: the smallest component of the unit global ratio.
 double mixing_minimum(const std::vector<double>& unit_global);
 
-// Eq. (8) for one sub-region, from its colour counts.
-double mixing_value(const std::vector<double>& local_counts, const std::vector<double>& unit_global,
-                    double m_min);
+// Eq. (8) for one sub-region, from its colour counts (unit_global.size() of them).
+double mixing_value(const double* local_counts, const std::vector<double>& unit_global, double m_min);
+inline double mixing_value(const std::vector<double>& local_counts,
+                           const std::vector<double>& unit_global, double m_min) {
+  return mixing_value(local_counts.data(), unit_global, m_min);
+}
 
 // The unit global ratio s_g of eq. (8) over every particle of the field.
 std::vector<double> global_unit_ratio(const ColourField& field);
@@ -43,6 +46,22 @@ double inclusive_radius(double length_m);
 // counts, so the result does not depend on the number of threads.
 std::vector<double> local_mixing(const sph::Particles& ps, const sph::NeighbourGrid& grid,
                                  const ColourField& field, const std::vector<std::uint32_t>& at);
+
+// Several tracked volumes at once, each with U = 2 (the volume and the rest of the fluid), as
+// the paper's Volumes One and Two: one neighbour pass counts, around every particle that belongs
+// to any volume, the particles of each volume. member[i] has bit k set when particle i is in
+// volume k (k < kMaxVolumes). For each volume: its particles in index order and M at each, equal
+// to local_mixing with that volume's two-colour field.
+constexpr int kMaxVolumes = 8;
+
+struct VolumeMixing {
+  std::vector<std::uint32_t> at;
+  std::vector<double> m;
+};
+
+std::vector<VolumeMixing> local_mixing_volumes(const sph::Particles& ps,
+                                               const sph::NeighbourGrid& grid,
+                                               const std::vector<std::uint8_t>& member, int volumes);
 
 // The arithmetic mean, summed serially in order (NaN for an empty list).
 double ordered_mean(const std::vector<double>& values);

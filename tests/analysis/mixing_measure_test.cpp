@@ -188,3 +188,26 @@ TEST(MixingMeasure, ThreeColours) {
     EXPECT_NEAR(mean, 1, 0.02) << "colour " << c;
   }
 }
+
+TEST(MixingMeasure, SeveralVolumesInOnePassEqualOneAtATime) {
+  test_lattice::Lattice l = test_lattice::cube(20, kDp, {true, true, true}, 0.2);
+  const std::size_t n = l.particles.size();
+  std::mt19937 rng(13);
+  std::vector<std::uint8_t> member(n);
+  ColourField one{std::vector<std::uint16_t>(n), 2}, two{std::vector<std::uint16_t>(n), 2};
+  for (std::size_t i = 0; i < n; ++i) {
+    one.colour[i] = l.particles.x[i] < 10 * kDp;
+    two.colour[i] = l.particles.z[i] > 13 * kDp || test_lattice::coin(rng, 0.2);
+    member[i] = static_cast<std::uint8_t>(one.colour[i] | (two.colour[i] << 1));
+  }
+  sph::NeighbourGrid grid;
+  grid.build(l.particles, l.domain, analysis::inclusive_radius(kL));
+  const auto both = analysis::local_mixing_volumes(l.particles, grid, member, 2);
+  ASSERT_EQ(both.size(), 2u);
+  const ColourField* fields[2] = {&one, &two};
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<std::uint32_t> at = with_colour(*fields[k], 1);
+    EXPECT_EQ(both[k].at, at);
+    EXPECT_EQ(both[k].m, analysis::local_mixing(l.particles, grid, *fields[k], at));
+  }
+}

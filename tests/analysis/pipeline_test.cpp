@@ -11,6 +11,7 @@
 #include "solver/io/snapshot.h"
 #include "solver/scene/scene.h"
 #include "solver/sph/simulation.h"
+#include "tests/analysis/flow_box.h"
 
 using namespace twinmix;
 using nlohmann::json;
@@ -21,29 +22,7 @@ constexpr double kDp = 0.75e-3;
 constexpr int kN = 16;  // 12 mm periodic box
 constexpr double kSpeed = 0.025;
 
-// A fully periodic box of fluid around x = 0 and over z = 30 .. 42 mm, in a smooth periodic
-// (ABC-like) flow, so that both tracked volumes are cut by it.
-sph::Setup flow_box() {
-  sph::Setup s;
-  const double L = kN * kDp;
-  s.domain.lo = {-L / 2, -L / 2, 30e-3};
-  s.domain.hi = {L / 2, L / 2, 30e-3 + L};
-  s.domain.periodic = {true, true, true};
-  const double k = 2 * M_PI / L, rho0 = 1000;
-  for (int c = 0; c < kN; ++c)
-    for (int b = 0; b < kN; ++b)
-      for (int a = 0; a < kN; ++a) {
-        const double x = s.domain.lo[0] + (a + 0.5) * kDp, y = s.domain.lo[1] + (b + 0.5) * kDp,
-                     z = s.domain.lo[2] + (c + 0.5) * kDp;
-        s.particles.add_fluid(x, y, z, rho0 * kDp * kDp * kDp, rho0);
-        const std::size_t i = s.particles.size() - 1;
-        s.particles.vx[i] = kSpeed * std::sin(k * z);
-        s.particles.vy[i] = kSpeed * std::sin(k * x);
-        s.particles.vz[i] = kSpeed * std::sin(k * y);
-      }
-  s.max_speed_m_s = kSpeed;
-  return s;
-}
+sph::Setup flow_box() { return test_lattice::flow_box(kN, kDp, kSpeed); }
 
 scene::Scene scene_with(const json& analysis, const std::string& element = "kneading") {
   const auto r = scene::resolve({{"geometry", {{"element", element}}},
