@@ -1,13 +1,30 @@
+// twinmix export: a study's runs and results from the store as CSV or JSON on stdout.
 #include <iostream>
 
 #include "app/commands.h"
+#include "orchestrator/store.h"
+#include "orchestrator/study_export.h"
 
 namespace twinmix::app {
 
-// Placeholder until its issue lands; replaced by the owner of the command.
-int export_command(const Args&) {
-  std::cerr << "twinmix export: not built yet\n";
-  return 2;
+int export_command(const Args& args) {
+  namespace orc = twinmix::orchestrator;
+  const std::string db = flag_value(args, "--db", "");
+  const std::string study_id = flag_value(args, "--study", "");
+  const std::string format = flag_value(args, "--format", "csv");
+  if (db.empty() || study_id.empty() || (format != "csv" && format != "json")) {
+    std::cerr << "usage: twinmix export --db FILE --study ID|NAME --format csv|json\n";
+    return 2;
+  }
+  const orc::Store store(db, orc::Store::Access::ReadOnly);
+  const auto study = store.find_study(study_id);
+  if (!study) {
+    std::cerr << "twinmix export: no study " << study_id << " in " << db << "\n";
+    return 1;
+  }
+  std::cout << orc::export_study(
+      store, *study, format == "csv" ? orc::ExportFormat::Csv : orc::ExportFormat::Json);
+  return 0;
 }
 
 }  // namespace twinmix::app

@@ -1,0 +1,56 @@
+// The local backend: N slots, each attempt a `twinmix run` child process of its own, so that a
+// crash ends one run, not the service. The child gets its own process group (cancel signals the
+// whole group), dies with the orchestrator (PR_SET_PDEATHSIG: a killed orchestrator leaves no
+// orphans writing into run directories), has OMP_NUM_THREADS and --threads set to the threads per
+// run, stdout into the attempt's log and stderr through a pipe: progress lines are parsed, every
+// line is appended to the log.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "orchestrator/backend.h"
+
+namespace twinmix::orchestrator {
+
+struct LocalBackendOptions {
+  std::filesystem::path executable;  // the twinmix program
+  std::size_t slots = 1;
+  std::chrono::milliseconds stop_grace{3000};  // SIGTERM, then SIGKILL after this long
+};
+
+class LocalBackend : public Backend {
+ public:
+  explicit LocalBackend(LocalBackendOptions options);
+  ~LocalBackend() override;
+
+  std::string name() const override { return "local"; }
+  std::size_t free_slots() const override;
+  std::string launch(const LaunchRequest& request) override;
+  std::string command_line(const LaunchRequest& request) const override;
+  std::vector<BackendEvent> poll(std::chrono::milliseconds timeout) override;
+  void cancel(const std::string& run_id) override;
+  void stop_all() override;
+  void wake() override;
+
+ private:
+  struct Child;
+  std::vector<std::string> arguments(const LaunchRequest& request) const;
+  void read_output(Child& child, std::vector<BackendEvent>& events);
+  void handle_line(Child& child, const std::string& line, std::vector<BackendEvent>& events);
+
+  LocalBackendOptions options_;
+  std::vector<std::unique_ptr<Child>> children_;
+  int wake_pipe_[2] = {-1, -1};
+};
+
+// The path of the running program (/proc/self/exe), for launching `twinmix run` from twinmix.
+std::filesystem::path current_executable();
+
+}  // namespace twinmix::orchestrator

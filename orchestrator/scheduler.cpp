@@ -1,0 +1,368 @@
+#include "orchestrator/scheduler.h"
+
+#include <cstring>
+
+#include "orchestrator/clock.h"
+#include "orchestrator/provenance.h"
+#include "orchestrator/result_file.h"
+#include "orchestrator/run_directory.h"
+
+namespace twinmix::orchestrator {
+namespace {
+
+using nlohmann::json;
+
+constexpr auto kSettledPoll = std::chrono::milliseconds(250);
+
+std::string last_line(const std::string& text) {
+  const auto end = text.find_last_not_of('\n');
+  if (end == std::string::npos) return "";
+  const auto start = text.rfind('\n', end);
+  return text.substr(start == std::string::npos ? 0 : start + 1,
+                     end - (start == std::string::npos ? 0 : start + 1) + 1);
+}
+
+std::string describe_failure(const ExitInfo& exit, const ResultRead& read) {
+  std::string what;
+  if (exit.signal) {
+    what =
+        "killed by signal " + std::to_string(*exit.signal) + " (" + strsignal(*exit.signal) + ")";
+  } else if (exit.exit_code) {
+    what = "exit status " + std::to_string(*exit.exit_code);
+  } else {
+    what = exit.reason.empty() ? "ended" : exit.reason;
+  }
+  if (read.result && !read.result->error.empty()) return what + ": " + read.result->error;
+  const std::string line = last_line(exit.log_tail);
+  if (!line.empty()) return what + ": " + line;
+  return what + (read.error.empty() ? "" : " (" + read.error + ")");
+}
+
+}  // namespace
+
+struct Scheduler::Active {
+  std::string run_id;
+  int attempt = 0;
+  std::string job;
+  std::string command;
+  std::string started_at;
+  std::chrono::steady_clock::time_point started;
+  std::optional<ProgressUpdate> pending_progress;
+  bool cancelled = false;
+  ExitInfo exit;  // once it has ended
+};
+
+Scheduler::Scheduler(Store& store, std::unique_ptr<Backend> backend, SchedulerOptions options)
+    : store_(store), backend_(std::move(backend)), options_(std::move(options)) {
+  runs_root_ = std::filesystem::absolute(
+      options_.runs_root.empty() ? default_runs_root(store_.path()) : options_.runs_root);
+}
+
+Scheduler::~Scheduler() { stop(); }
+
+void Scheduler::start() {
+  if (thread_.joinable()) return;
+  lock_ = std::make_unique<OrchestratorLock>(store_.path());
+  std::filesystem::create_directories(runs_root_);
+  recover();
+  stopping_ = false;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void Scheduler::stop() {
+  if (!thread_.joinable()) return;
+  stopping_ = true;
+  backend_->wake();
+  thread_.join();
+  lock_.reset();
+  notify_changed();
+}
+
+SubmitOutcome Scheduler::submit(const ExpandedStudy& study) {
+  SubmitOutcome out = store_.submit(study, options_.max_attempts);
+  backend_->wake();
+  notify_changed();
+  return out;
+}
+
+CancelOutcome Scheduler::cancel(const std::string& study_id) {
+  CancelOutcome out = store_.cancel_study(study_id);
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [run_id, attempt] : out.cancelled_running) cancels_.push_back(run_id);
+  }
+  backend_->wake();
+  notify_changed();
+  return out;
+}
+
+bool Scheduler::wait_until_settled(const std::string& study_id, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    lock.unlock();
+    const auto status = store_.study_status(study_id);
+    lock.lock();
+    if (!status || status->counts.settled()) return true;  // an unknown study has nothing to run
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return false;
+    changed_.wait_until(lock, std::min(deadline, now + kSettledPoll));
+  }
+}
+
+// Runs recorded as running while we hold the lock were left by an orchestrator that died.
+void Scheduler::recover() {
+  for (const auto& run : store_.running_runs()) {
+    const RunDirectory dir(runs_root_, run.run_id);
+    const ResultRead read = read_result_file(dir.result_file());
+    if (read.result && (read.result->status == RunStatus::Completed ||
+                        read.result->status == RunStatus::Unstable)) {
+      AttemptContext context;
+      context.attempt = run.attempt;
+      context.command = "(finished while no orchestrator was running; imported on restart)";
+      context.threads = options_.threads_per_run;
+      context.backend = backend_->name();
+      context.finished_at = iso_now();
+      store_.import_result(run.run_id, run.attempt, *read.result,
+                           attempt_provenance(context, read.result->provenance));
+    } else {
+      store_.requeue_interrupted(run.run_id, run.attempt,
+                                 "the orchestrator running it stopped; queued again on restart");
+    }
+  }
+}
+
+void Scheduler::loop() {
+  while (!stopping_) {
+    try {
+      apply_cancels();
+      retry_unfinished();
+      launch_queued();
+      for (const auto& event : backend_->poll(options_.tick)) handle(event);
+      flush_progress();
+    } catch (const std::exception& e) {
+      // A locked or full database: keep the runs going and try again on the next tick.
+      report_error(e.what());
+      std::this_thread::sleep_for(options_.tick);
+    }
+  }
+  backend_->stop_all();
+  for (auto& [run_id, active] : active_) {
+    try {
+      if (active->cancelled) {
+        AttemptContext context{active->attempt,
+                               active->command,
+                               options_.threads_per_run,
+                               backend_->name(),
+                               active->job,
+                               active->started_at,
+                               iso_now(),
+                               0};
+        store_.record_cancelled_attempt(run_id, active->attempt, attempt_provenance(context, {}));
+      } else {
+        store_.requeue_interrupted(run_id, active->attempt,
+                                   "the orchestrator stopped; queued again");
+      }
+    } catch (const std::exception& e) {
+      report_error(e.what());  // left running in the store: the next start() requeues it
+    }
+  }
+  active_.clear();
+  retry_unfinished();
+  unfinished_.clear();  // still running in the store: recovered from result.json on restart
+}
+
+void Scheduler::apply_cancels() {
+  std::vector<std::string> cancels;
+  {
+    std::lock_guard lock(mutex_);
+    cancels.swap(cancels_);
+  }
+  for (const auto& run_id : cancels) {
+    auto it = active_.find(run_id);
+    if (it == active_.end() || it->second->cancelled) continue;
+    it->second->cancelled = true;
+    backend_->cancel(run_id);
+  }
+}
+
+void Scheduler::launch_queued() {
+  while (!stopping_ && backend_->free_slots() > 0) {
+    const auto claim = store_.claim_next(backend_->name());
+    if (!claim) return;
+    launch(*claim);
+  }
+}
+
+void Scheduler::launch(const ClaimedRun& claim) {
+  auto active = std::make_unique<Active>();
+  active->run_id = claim.run_id;
+  active->attempt = claim.attempt;
+  active->started_at = iso_now();
+  active->started = std::chrono::steady_clock::now();
+  const RunDirectory dir(runs_root_, claim.run_id);
+  const LaunchRequest request{claim.run_id,
+                              claim.attempt,
+                              dir.path(),
+                              dir.scene_file(),
+                              dir.log_file(claim.attempt),
+                              options_.threads_per_run};
+  active->command = backend_->command_line(request);
+  try {
+    dir.prepare(claim.scene);
+    active->job = backend_->launch(request);
+  } catch (const std::exception& e) {
+    Failure failure;
+    failure.error = std::string("could not start: ") + e.what();
+    AttemptContext context{claim.attempt,
+                           active->command,
+                           options_.threads_per_run,
+                           backend_->name(),
+                           "",
+                           active->started_at,
+                           iso_now(),
+                           0};
+    const RunStatus status = store_.record_failure(claim.run_id, claim.attempt, failure,
+                                                   attempt_provenance(context, {}));
+    emit({SchedulerEvent::Kind::Finished, claim.run_id, claim.attempt, status, {}, failure.error});
+    notify_changed();
+    return;
+  }
+  const std::string job = active->job, command = active->command;
+  active_[claim.run_id] = std::move(active);  // tracked before anything else can throw
+  store_.set_job(claim.run_id, claim.attempt, job);
+  emit({SchedulerEvent::Kind::Started,
+        claim.run_id,
+        claim.attempt,
+        RunStatus::Running,
+        {},
+        command});
+  notify_changed();
+}
+
+void Scheduler::handle(const BackendEvent& event) {
+  auto it = active_.find(event.run_id);
+  if (it == active_.end() || it->second->attempt != event.attempt) return;
+  if (event.kind == BackendEvent::Kind::Progress) {
+    it->second->pending_progress = event.progress;
+    return;
+  }
+  std::unique_ptr<Active> active = std::move(it->second);
+  active_.erase(it);
+  active->exit = event.exit;
+  if (active->pending_progress) {
+    try {
+      store_.record_progress(active->run_id, active->attempt, *active->pending_progress);
+    } catch (const std::exception&) {
+      // progress is not worth keeping a finished run for
+    }
+  }
+  try {
+    finish(*active, active->exit);
+  } catch (const std::exception& e) {
+    report_error("recording the end of run " + active->run_id + ": " + e.what() +
+                 " (will try again)");
+    unfinished_.push_back(std::move(active));
+  }
+  notify_changed();
+}
+
+// The result files are the truth: a complete result.json is imported whatever the exit status
+// says; anything else is a failed attempt.
+void Scheduler::finish(Active& active, const ExitInfo& exit) {
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - active.started).count();
+  AttemptContext context{active.attempt,   active.command, options_.threads_per_run,
+                         backend_->name(), active.job,     active.started_at,
+                         iso_now(),        wall_s};
+  if (active.cancelled) {
+    store_.record_cancelled_attempt(active.run_id, active.attempt, attempt_provenance(context, {}));
+    emit({SchedulerEvent::Kind::Finished,
+          active.run_id,
+          active.attempt,
+          RunStatus::Cancelled,
+          {},
+          "cancelled"});
+    return;
+  }
+  const RunDirectory dir(runs_root_, active.run_id);
+  const ResultRead read = read_result_file(dir.result_file());
+  if (read.result &&
+      (read.result->status == RunStatus::Completed || read.result->status == RunStatus::Unstable)) {
+    json provenance = attempt_provenance(context, read.result->provenance);
+    provenance["exit"] = {{"code", exit.exit_code ? json(*exit.exit_code) : json()},
+                          {"signal", exit.signal ? json(*exit.signal) : json()}};
+    const bool imported =
+        store_.import_result(active.run_id, active.attempt, *read.result, provenance);
+    emit({SchedulerEvent::Kind::Finished,
+          active.run_id,
+          active.attempt,
+          imported ? read.result->status : RunStatus::Cancelled,
+          {},
+          imported ? to_string(read.result->status) : "finished after it was cancelled"});
+    return;
+  }
+  Failure failure;
+  failure.exit_code = exit.exit_code;
+  failure.signal = exit.signal;
+  failure.error = describe_failure(exit, read);
+  failure.detail = {{"log_tail", exit.log_tail},
+                    {"result", read.result ? "status failed" : read.error}};
+  const RunStatus status = store_.record_failure(
+      active.run_id, active.attempt, failure,
+      attempt_provenance(context, read.result ? read.result->provenance : json::object()));
+  emit({SchedulerEvent::Kind::Finished, active.run_id, active.attempt, status, {}, failure.error});
+}
+
+void Scheduler::retry_unfinished() {
+  for (auto it = unfinished_.begin(); it != unfinished_.end();) {
+    try {
+      finish(**it, (*it)->exit);
+      it = unfinished_.erase(it);
+      notify_changed();
+    } catch (const std::exception&) {
+      return;  // the store still refuses; try on the next tick
+    }
+  }
+}
+
+void Scheduler::flush_progress() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_flush_ < options_.progress_flush) return;
+  last_flush_ = now;
+  bool any = false;
+  for (auto& [run_id, active] : active_) {
+    if (!active->pending_progress) continue;
+    const ProgressUpdate progress = *active->pending_progress;
+    active->pending_progress.reset();
+    any = true;
+    // A run that is no longer running in the store was cancelled by someone: stop it.
+    if (!store_.record_progress(run_id, active->attempt, progress) && !active->cancelled) {
+      active->cancelled = true;
+      backend_->cancel(run_id);
+    }
+    emit({SchedulerEvent::Kind::Progress, run_id, active->attempt, RunStatus::Running, progress,
+          ""});
+  }
+  if (any) notify_changed();
+}
+
+void Scheduler::emit(const SchedulerEvent& event) {
+  if (!listener_) return;
+  try {
+    listener_(event);
+  } catch (...) {
+    // a listener's failure is not the scheduler's
+  }
+}
+
+void Scheduler::report_error(const std::string& what) {
+  emit({SchedulerEvent::Kind::Error, "", 0, RunStatus::Running, {}, what});
+}
+
+void Scheduler::notify_changed() {
+  std::lock_guard lock(mutex_);  // a waiter between its check and its wait cannot miss this
+  changed_.notify_all();
+}
+
+}  // namespace twinmix::orchestrator
