@@ -15,6 +15,7 @@
 #include "solver/analysis/snapshot_analysis.h"
 #include "solver/scene/scene.h"
 #include "solver/sph/simulation.h"
+#include "solver/validation/flow_geometry.h"
 #include "tests/analysis/flow_box.h"
 
 using namespace twinmix;
@@ -102,11 +103,23 @@ void BM_FillProfileOutput(benchmark::State& state) {
   count(state, sim);
 }
 
+// On a channel of about the same fluid count with walls (y = 0 and y = H, Adami layers), so
+// that the test for fluid inside a solid has walls to test against.
 void BM_ErrorIndicatorsOutput(benchmark::State& state) {
-  const sph::Simulation& sim = shared_sim(int(state.range(0)));
+  const int n = int(state.range(0));
+  const scene::Scene sc = scene::resolve({{"geometry",
+                                           {{"element", "channel"},
+                                            {"channel_height_mm", n * kDp * 1e3},
+                                            {"periodic_length_mm", n * kDp * 1e3}}},
+                                          {"fluid", {{"viscosity_pa_s", 8.9e-4}}},
+                                          {"drive", {{"wall_speed_m_s", kSpeed}}},
+                                          {"resolution", {{"dp_mm", 0.75}}}})
+                              .scene;
+  sph::Simulation sim(sc, validation::build_channel(sc));
   analysis::ErrorIndicatorAnalysis errors(sim);
   for (auto _ : state) errors.at_output(sim);
   count(state, sim);
+  state.counters["wall"] = static_cast<double>(sim.particles().n_wall());
 }
 
 // One flow section at the end of a run, with its CSV and SVG files (no FTLE).

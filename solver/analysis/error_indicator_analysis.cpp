@@ -50,7 +50,7 @@ void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, nlohmann::json& 
       {"last_checked_s", last_output_s_},
       {"non_finite_particles", count_non_finite(ps)},
       {"inside_solid_test", "nearest wall particle within dp, fluid behind its tangent plane by more "
-                            "than 0.1 dp; escaped: more than dp outside the wall box along a non-periodic axis"}};
+                            "than 0.25 dp; escaped: more than dp outside the wall box along a non-periodic axis"}};
 }
 
 }  // namespace twinmix::analysis

@@ -21,10 +21,13 @@ double fluid_mass(const sph::Particles& ps);
 //          (x_f - x_w) . n_w < -kInsideToleranceDp dp;
 //  escaped: more than dp outside the box of the wall particles along an axis that is not
 //           periodic (out of reach of the test above).
-// With multi-layer (Adami) walls the nearest particle is a dummy layer half a spacing behind the
-// surface, so a penetration counts from about 0.6 dp deep; with single-layer (Monaghan) walls the
-// particles sit on the surface and it counts from 0.1 dp.
-constexpr double kInsideToleranceDp = 0.1;
+// The tolerance clears the corners of the wall: beside the step between two kneading discs the
+// nearest wall particle can sit on the next disc with a radial normal, and fluid particles in the
+// free space then lie up to 0.13 dp behind its tangent plane (the paper's base case at t = 0,
+// checked against the exact distance function of solver/geometry). With multi-layer (Adami) walls
+// the nearest particle is a dummy layer half a spacing behind the surface, so a penetration
+// counts from about 0.75 dp deep; with single-layer (Monaghan) walls from 0.25 dp.
+constexpr double kInsideToleranceDp = 0.25;
 
 struct SolidPenetration {
   std::size_t inside = 0;

@@ -128,6 +128,14 @@ void draw_arrows(std::ostream& out, const HeatMap& m, const Frame& f) {
   }
 }
 
+void draw_walls(std::ostream& out, const HeatMap& m, const Frame& f) {
+  const double radius_px = std::max(0.8, 0.3 * m.spacing_mm * f.scale);
+  for (std::size_t k = 0; k < m.wall_x_mm.size() && k < m.wall_y_mm.size(); ++k) {
+    out << "<circle cx=\"" << number(f.px(m.wall_x_mm[k], m)) << "\" cy=\""
+        << number(f.py(m.wall_y_mm[k], m)) << "\" r=\"" << number(radius_px) << "\" fill=\"#404040\"/>\n";
+  }
+}
+
 void draw_colour_bar(std::ostream& out, const HeatMap& m, const Frame& f) {
   const double x = f.left + f.width + kBarGapPx, top = f.top, h = f.height;
   for (int k = 0; k < kColourLevels; ++k) {
@@ -200,6 +208,7 @@ std::string render_svg(const HeatMap& m) {
       << "<rect x=\"" << number(f.left) << "\" y=\"" << number(f.top) << "\" width=\""
       << number(f.width) << "\" height=\"" << number(f.height) << "\" fill=\"#d0d0d0\"/>\n";
   draw_cells(out, m, f);
+  draw_walls(out, m, f);
   draw_arrows(out, m, f);
   draw_axes(out, m, f);
   draw_colour_bar(out, m, f);

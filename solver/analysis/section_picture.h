@@ -21,6 +21,7 @@ struct HeatMap {
   ColourScale scale = ColourScale::Sequential;
   double lo = 0, hi = 1;       // colour range
   std::vector<double> arrow_u, arrow_v;  // optional in-plane direction field (same layout)
+  std::vector<double> wall_x_mm, wall_y_mm;  // optional wall points, drawn as dark dots
 };
 
 // The colour of value t in [0, 1] on the scale, as "#rrggbb".

@@ -51,11 +51,17 @@ PlaneGrid section_grid(const sph::Simulation& sim, double z_m) {
 struct Section {
   PlaneGrid grid;
   std::vector<double> vx, vy, vz, ftle;  // m/s and 1/s per grid point, NaN outside the fluid
+  std::vector<double> wall_x_mm, wall_y_mm;  // wall particles within dp of the plane
 };
 
 Section sample_section(const sph::Simulation& sim, double z_m, const FtleAnalysis* ftle) {
   const sph::Particles& ps = sim.particles();
-  Section s{section_grid(sim, z_m), {}, {}, {}, {}};
+  Section s{section_grid(sim, z_m), {}, {}, {}, {}, {}, {}};
+  const double window = sim.constants().dp_m;
+  for (std::size_t i = ps.n_fluid; i < ps.size(); ++i) {
+    if (std::abs(sim.domain().wrap_delta(2, ps.z[i] - s.grid.z_m)) >= window) continue;
+    s.wall_x_mm.push_back(ps.x[i] * kMmPerM), s.wall_y_mm.push_back(ps.y[i] * kMmPerM);
+  }
   const sph::Particles fluid = fluid_positions(ps);
   const std::size_t n = ps.n_fluid;
   const std::vector<double> vx(ps.vx.begin(), ps.vx.begin() + n), vy(ps.vy.begin(), ps.vy.begin() + n),
@@ -125,6 +131,7 @@ HeatMap heat_map(const Section& s, std::string title, std::string unit, std::vec
   if (scale == ColourScale::Diverging) hi = std::max(std::abs(lo), std::abs(hi)), lo = -hi;
   if (hi <= lo) hi = lo + 1;
   m.lo = lo, m.hi = hi, m.scale = scale, m.values = std::move(values);
+  m.wall_x_mm = s.wall_x_mm, m.wall_y_mm = s.wall_y_mm;
   return m;
 }
 

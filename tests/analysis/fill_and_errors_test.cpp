@@ -72,10 +72,11 @@ TEST(ErrorIndicators, FluidBehindAWallCountsAsInsideTheSolid) {
   d.periodic = {true, false, true};
   EXPECT_EQ(analysis::count_fluid_in_solids(ps, d, kDp).inside, 0u);
 
-  ps.y[0] = 0.05 * kDp;  // close to the wall but on its fluid side
-  ps.y[1] = -0.3 * kDp;  // behind the wall
-  ps.x[2] = 3.1 * kDp, ps.y[2] = -0.2 * kDp, ps.z[2] = 2.4 * kDp;  // behind it, between particles
-  ps.y[3] = -5 * kDp;    // far out of the box of the walls
+  ps.y[0] = 0.05 * kDp;   // close to the wall but on its fluid side
+  ps.y[1] = -0.3 * kDp;   // behind the wall
+  ps.x[2] = 3.1 * kDp, ps.y[2] = -0.4 * kDp, ps.z[2] = 2.4 * kDp;  // behind it, between particles
+  ps.y[3] = -5 * kDp;     // far out of the box of the walls
+  ps.y[4] = -0.15 * kDp;  // behind, but within the tolerance that clears wall corners
   const analysis::SolidPenetration p = analysis::count_fluid_in_solids(ps, d, kDp);
   EXPECT_EQ(p.inside, 2u);
   EXPECT_EQ(p.escaped, 1u);
