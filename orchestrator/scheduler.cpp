@@ -212,19 +212,15 @@ void Scheduler::launch(const ClaimedRun& claim) {
     dir.prepare(claim.scene);
     active->job = backend_->launch(request);
   } catch (const std::exception& e) {
-    Failure failure;
-    failure.error = std::string("could not start: ") + e.what();
-    AttemptContext context{claim.attempt,
-                           active->command,
-                           options_.threads_per_run,
-                           backend_->name(),
-                           "",
-                           active->started_at,
-                           iso_now(),
-                           0};
-    const RunStatus status = store_.record_failure(claim.run_id, claim.attempt, failure,
-                                                   attempt_provenance(context, {}));
-    emit({SchedulerEvent::Kind::Finished, claim.run_id, claim.attempt, status, {}, failure.error});
+    // Recorded like any attempt that ended: a failure, retried per the policy.
+    active->exit.reason = std::string("could not start: ") + e.what();
+    try {
+      finish(*active, active->exit);
+    } catch (const std::exception& store_error) {
+      report_error("recording that run " + claim.run_id +
+                   " could not start: " + store_error.what() + " (will try again)");
+      unfinished_.push_back(std::move(active));
+    }
     notify_changed();
     return;
   }
@@ -308,9 +304,13 @@ void Scheduler::finish(Active& active, const ExitInfo& exit) {
   failure.error = describe_failure(exit, read);
   failure.detail = {{"log_tail", exit.log_tail},
                     {"result", read.result ? "status failed" : read.error}};
-  const RunStatus status = store_.record_failure(
-      active.run_id, active.attempt, failure,
-      attempt_provenance(context, read.result ? read.result->provenance : json::object()));
+  json provenance =
+      attempt_provenance(context, read.result ? read.result->provenance : json::object());
+  provenance["exit"] = {{"code", exit.exit_code ? json(*exit.exit_code) : json()},
+                        {"signal", exit.signal ? json(*exit.signal) : json()},
+                        {"error", failure.error}};
+  const RunStatus status =
+      store_.record_failure(active.run_id, active.attempt, failure, provenance);
   emit({SchedulerEvent::Kind::Finished, active.run_id, active.attempt, status, {}, failure.error});
 }
 

@@ -113,8 +113,10 @@ ExpandedStudy expand_study(const json& spec_json, const std::string& tier) {
     }
   }
   DesignPoints design = expand_design(spec);
-  for (auto& e : design.errors) out.errors.push_back(std::move(e));
-  if (!out.ok()) return out;  // shape errors first: the points would repeat them
+  if (!design.errors.empty()) {  // no points to check
+    for (auto& e : design.errors) out.errors.push_back(std::move(e));
+    return out;
+  }
 
   const Origins base = base_origins(spec.base);
   ErrorList errors, warnings;
@@ -124,6 +126,7 @@ ExpandedStudy expand_study(const json& spec_json, const std::string& tier) {
     json scene = spec.base;
     Origins origins = base;
     for (const auto& a : tier_overrides) {
+      if (!a.declared) continue;  // reported once by the parser
       set_scene_value(scene, a.scene_path, a.value);
       origins[a.scene_path] = a.study_path;
     }
@@ -131,6 +134,7 @@ ExpandedStudy expand_study(const json& spec_json, const std::string& tier) {
     point.index = i;
     point.parameters = json::object();
     for (const auto& a : design.points[i]) {
+      if (!a.declared) continue;
       if (auto o = origins.find(a.scene_path);
           o != origins.end() && o->second.rfind("tiers", 0) == 0) {
         errors.add(o->second, a.scene_path,

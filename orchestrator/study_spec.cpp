@@ -106,7 +106,6 @@ class Parser {
     for (const auto& [path, values] : axes.items()) {
       const std::string study_path = quoted_path("axes", path);
       const scene::Parameter* p = parameter(path, study_path);
-      if (!p) continue;
       Axis axis{path, {}};
       if (values.is_array()) {
         if (values.empty()) error(study_path, "needs at least one value");
@@ -115,10 +114,10 @@ class Parser {
           continue;
         }
         for (std::size_t i = 0; i < values.size(); ++i) {
-          axis.values.push_back({path, values[i], indexed(study_path, i)});
+          axis.values.push_back({path, values[i], indexed(study_path, i), p != nullptr});
         }
       } else if (values.is_object()) {
-        range(*p, values, study_path, axis);
+        range(p, values, study_path, axis);
       } else {
         error(study_path, "expected a list of values or a range {start, stop, count}");
         continue;
@@ -128,7 +127,7 @@ class Parser {
   }
 
   // {start, stop, count}: count evenly spaced values, both ends included.
-  void range(const scene::Parameter& p, const json& r, const std::string& study_path, Axis& axis) {
+  void range(const scene::Parameter* p, const json& r, const std::string& study_path, Axis& axis) {
     bool ok = true;
     for (const auto& [key, value] : r.items()) {
       if (key != "start" && key != "stop" && key != "count") {
@@ -148,7 +147,7 @@ class Parser {
             "required: an integer in [1, " + std::to_string(kMaxAxisValues) + "]");
       ok = false;
     }
-    if (ok && p.kind != scene::ValueKind::Number && p.kind != scene::ValueKind::Integer) {
+    if (ok && p && p->kind != scene::ValueKind::Number && p->kind != scene::ValueKind::Integer) {
       error(study_path, "a range needs a numeric parameter");
       ok = false;
     }
@@ -160,7 +159,8 @@ class Parser {
       const double v = i + 1 == count && count > 1
                            ? stop
                            : start + (stop - start) * double(i) / double(count > 1 ? count - 1 : 1);
-      axis.values.push_back({axis.scene_path, number_for(p, v), indexed(study_path, i)});
+      axis.values.push_back(
+          {axis.scene_path, p ? number_for(*p, v) : json(v), indexed(study_path, i), p != nullptr});
     }
   }
 
@@ -172,7 +172,8 @@ class Parser {
     }
     for (const auto& [path, value] : body.items()) {
       const std::string where = quoted_path(study_path, path);
-      if (parameter(path, where)) out.push_back({path, value, where});
+      const bool declared = parameter(path, where) != nullptr;
+      out.push_back({path, value, where, declared});
     }
     return out;
   }

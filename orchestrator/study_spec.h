@@ -32,10 +32,14 @@ nlohmann::json study_errors_json(const std::vector<StudyError>& errors);
 enum class Design { Grid, Zip, List };
 
 // One value a study sets in a scene, and where in the study file it came from.
+// An assignment to an undeclared path is kept (declared = false) so that the design keeps its
+// shape and the other errors of the study can still be found; it is reported once and never
+// applied to a scene.
 struct Assignment {
-  std::string scene_path;  // a declared scene parameter, "group.key"
+  std::string scene_path;  // "group.key"
   nlohmann::json value;
   std::string study_path;
+  bool declared = true;
 };
 
 struct Axis {

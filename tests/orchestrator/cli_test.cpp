@@ -1,0 +1,209 @@
+// `twinmix study` and `twinmix export` as real processes with real `twinmix run` children:
+// refusal of a bad study, the dry run, exact curves, explain, and kill -9 of the orchestrator.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstring>
+#include <set>
+
+#include "orchestrator/run_directory.h"
+#include "orchestrator/sha256.h"
+#include "orchestrator/store.h"
+#include "orchestrator/study.h"
+#include "tests/orchestrator/support.h"
+
+namespace twinmix::orchestrator {
+namespace {
+
+using nlohmann::json;
+using namespace std::chrono_literals;
+using testing::read_text;
+using testing::run_program;
+using testing::TempDir;
+using testing::write_text;
+
+const std::string kTwinmix = TWINMIX_BINARY;
+
+// Three small kneading blocks: about a second each, with <M>(t) curves of both volumes.
+json kneading_study() {
+  return json::parse(R"({
+    "name": "kneading-tiny",
+    "base": {"geometry": {"element": "kneading"}, "resolution": {"dp_mm": 4.0},
+             "time": {"end_s": 0.2, "output_every_s": 0.05}},
+    "axes": {"geometry.stagger_deg": [60]}})");
+}
+
+bool process_gone(pid_t pid) {
+  if (::kill(pid, 0) != 0) return errno == ESRCH;
+  const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+  const auto close = stat.rfind(')');
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z';
+}
+
+TEST(StudyCommand, InvalidStudyIsRefusedWholeAndTheDatabaseIsUnchanged) {
+  TempDir dir;
+  const std::string db = dir / "s.db";
+  {
+    Store store(db);  // a database that already holds a study
+    store.submit(expand_study(testing::channel_grid_study(), ""), 3);
+  }
+  const std::string before = sha256_hex(read_text(db));
+  write_text(dir / "bad.json", R"({
+    "name": "bad",
+    "base": {"geometry": {"element": "kneading"}, "resolution": {"dp_mm": 4.0}},
+    "axes": {"geometry.stagger_deg": [30, 45],
+             "fluid.fill_fraction": [1.0, 1.5],
+             "geometry.stagger_dgs": [1]}})");
+  const auto out = run_program(dir, {kTwinmix, "study", dir / "bad.json", "--db", db});
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_NE(out.err.find("3 errors"), std::string::npos) << out.err;
+  EXPECT_NE(out.err.find(R"(axes["geometry.stagger_dgs"])"), std::string::npos) << out.err;
+  EXPECT_NE(out.err.find(R"(axes["fluid.fill_fraction"][1] (scene fluid.fill_fraction))"),
+            std::string::npos)
+      << out.err;
+  EXPECT_NE(out.err.find("non-periodic"), std::string::npos) << out.err;
+  EXPECT_EQ(sha256_hex(read_text(db)), before);
+  EXPECT_FALSE(std::filesystem::exists(db + "-wal") && std::filesystem::file_size(db + "-wal") > 0);
+  EXPECT_FALSE(std::filesystem::exists(db + ".runs"));
+  // A refused study does not create a database either.
+  const auto fresh =
+      run_program(dir, {kTwinmix, "study", dir / "bad.json", "--db", dir / "new.db"});
+  EXPECT_EQ(fresh.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "new.db"));
+}
+
+TEST(StudyCommand, DryRunListsIdsParticlesAndCostAndStoresNothing) {
+  TempDir dir;
+  json spec = kneading_study();
+  spec["axes"]["geometry.stagger_deg"] = {30, 60, 90};
+  write_text(dir / "k.json", spec.dump());
+  const auto out =
+      run_program(dir, {kTwinmix, "study", dir / "k.json", "--db", dir / "k.db", "--dry-run"});
+  ASSERT_EQ(out.exit_code, 0) << out.err;
+  for (const auto& p : expand_study(spec, "").points) {
+    EXPECT_NE(out.out.find(p.run_id.substr(0, 16)), std::string::npos) << out.out;
+  }
+  EXPECT_NE(out.out.find("estimated cost"), std::string::npos);
+  EXPECT_EQ(out.out.find(" ? "), std::string::npos) << out.out;  // every point has an estimate
+  EXPECT_FALSE(std::filesystem::exists(dir / "k.db"));
+}
+
+TEST(StudyCommand, CurvesInTheDatabaseAndTheExportEqualResultJsonExactly) {
+  TempDir dir;
+  write_text(dir / "k.json", kneading_study().dump());
+  const std::string db = dir / "k.db";
+  const auto out =
+      run_program(dir, {kTwinmix, "study", dir / "k.json", "--db", db, "--workers", "1"});
+  ASSERT_TRUE(out.exit_code == 0 || out.exit_code == 3) << out.err << out.out;
+  const Store store(db, Store::Access::ReadOnly);
+  const ExpandedStudy study = expand_study(kneading_study(), "");
+  const std::string run_id = study.points[0].run_id;
+  const json file =
+      json::parse(read_text(RunDirectory(default_runs_root(db), run_id).result_file()));
+  ASSERT_TRUE(file["curves"].contains("volume_one")) << file.dump();
+  const auto curves = store.curves(run_id);
+  ASSERT_EQ(curves.size(), 2u);
+  for (const auto& [volume, curve] : curves) {
+    const json& values = file["curves"]["volume_" + volume];
+    ASSERT_EQ(curve.m.size(), values.size());
+    ASSERT_GT(values.size(), 2u);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double t = file["curves"]["t_s"][i].get<double>();
+      EXPECT_EQ(std::memcmp(&curve.t_s[i], &t, sizeof t), 0);
+      ASSERT_EQ(curve.m[i].has_value(), !values[i].is_null());
+      if (!values[i].is_null()) {
+        const double m = values[i].get<double>();
+        EXPECT_EQ(std::memcmp(&*curve.m[i], &m, sizeof m), 0) << volume << " sample " << i;
+      }
+    }
+  }
+  const auto exported = run_program(
+      dir, {kTwinmix, "export", "--db", db, "--study", study.study_id, "--format", "json"});
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  const json e = json::parse(exported.out);
+  EXPECT_EQ(e["runs"][0]["curves"]["volume_one"], file["curves"]["volume_one"]);
+  EXPECT_EQ(e["runs"][0]["curves"]["volume_two"], file["curves"]["volume_two"]);
+  EXPECT_EQ(e["runs"][0]["scene"], file["scene"]);
+  const auto csv = run_program(
+      dir, {kTwinmix, "export", "--db", db, "--study", "kneading-tiny", "--format", "csv"});
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_EQ(csv.out.rfind("point,run_id,geometry.stagger_deg,status", 0), 0u) << csv.out;
+  EXPECT_NE(csv.out.find("0," + run_id + ",60,"), std::string::npos) << csv.out;
+
+  const auto explain =
+      run_program(dir, {kTwinmix, "study", "explain", run_id.substr(0, 12), "--db", db});
+  ASSERT_EQ(explain.exit_code, 0) << explain.err;
+  EXPECT_NE(explain.out.find(run_id + " (matches)"), std::string::npos) << explain.out;
+  EXPECT_NE(explain.out.find(R"({"model_version":")"), std::string::npos);
+  EXPECT_NE(explain.out.find("git_commit"), std::string::npos);
+}
+
+TEST(StudyCommand, KilledOrchestratorResumesWithoutLosingOrRepeatingRuns) {
+  TempDir dir;
+  json spec = testing::channel_grid_study("resume");
+  spec["base"]["time"]["end_s"] = 0.1;
+  write_text(dir / "grid.json", spec.dump());
+  const std::string db = dir / "g.db";
+  const std::vector<std::string> command = {kTwinmix,    "study", dir / "grid.json", "--db", db,
+                                            "--workers", "2"};
+  const pid_t orchestrator = testing::spawn(command, dir / "first.out", dir / "first.err");
+
+  // Wait until some runs are done and others are running, then kill -9 the orchestrator.
+  std::set<std::string> completed_before;
+  std::vector<pid_t> children;
+  const bool mid_study = testing::wait_for(
+      [&] {
+        if (!std::filesystem::exists(db)) return false;
+        try {
+          const Store store(db, Store::Access::ReadOnly);
+          completed_before.clear();
+          children.clear();
+          for (const auto& row : store.study_runs(expand_study(spec, "").study_id)) {
+            if (row.run.status == RunStatus::Completed) completed_before.insert(row.run.run_id);
+            if (row.run.status == RunStatus::Running && !row.run.job.empty()) {
+              children.push_back(std::stoi(row.run.job));
+            }
+          }
+          return !completed_before.empty() && !children.empty() && completed_before.size() < 5;
+        } catch (const StoreError&) {
+          return false;  // not created or migrated yet
+        }
+      },
+      60s);
+  ASSERT_TRUE(mid_study) << read_text(dir / "first.err");
+  ASSERT_EQ(::kill(orchestrator, SIGKILL), 0);
+  EXPECT_EQ(testing::wait_exit(orchestrator, 10s), 128 + SIGKILL);
+  // Its children die with it (they would otherwise go on writing into their run directories).
+  for (pid_t child : children) {
+    EXPECT_TRUE(testing::wait_for([&] { return process_gone(child); }, 5s)) << child;
+  }
+  std::map<std::string, int> attempts_before;
+  {
+    const Store store(db, Store::Access::ReadOnly);
+    for (const auto& id : completed_before) attempts_before[id] = store.run(id)->attempt;
+  }
+
+  const auto second = run_program(dir, command, 120s);
+  ASSERT_EQ(second.exit_code, 0) << second.err << second.out;
+  const Store store(db, Store::Access::ReadOnly);
+  EXPECT_EQ(store.integrity_check(), "ok");
+  const auto rows = store.study_runs(expand_study(spec, "").study_id);
+  ASSERT_EQ(rows.size(), 6u);
+  std::size_t requeued = 0;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.run.status, RunStatus::Completed) << row.run.run_id << " " << row.run.error;
+    std::size_t started = 0;
+    for (const auto& e : store.events(0, 10000, row.run.run_id)) {
+      started += e.kind == "started";
+      requeued += e.kind == "requeued";
+    }
+    if (completed_before.count(row.run.run_id)) {
+      EXPECT_EQ(row.run.attempt, attempts_before[row.run.run_id]);  // not run again
+      EXPECT_EQ(started, std::size_t(row.run.attempt));
+    }
+  }
+  EXPECT_GE(requeued, children.size());  // the interrupted runs went back to the queue
+}
+
+}  // namespace
+}  // namespace twinmix::orchestrator

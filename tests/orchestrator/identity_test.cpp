@@ -1,0 +1,64 @@
+// Canonical JSON and run ids: one form per value, a hash that changes only when the run does.
+#include <gtest/gtest.h>
+
+#include "orchestrator/canonical_json.h"
+#include "orchestrator/run_identity.h"
+#include "orchestrator/sha256.h"
+#include "solver/scene/scene.h"
+
+namespace twinmix::orchestrator {
+namespace {
+
+using nlohmann::json;
+
+TEST(CanonicalJson, NumbersHaveOneForm) {
+  EXPECT_EQ(canonical_json(json::parse("3")), "3");
+  EXPECT_EQ(canonical_json(json::parse("3.0")), "3");
+  EXPECT_EQ(canonical_json(json::parse("3e0")), "3");
+  EXPECT_EQ(canonical_json(json::parse("-0.0")), "0");
+  EXPECT_EQ(canonical_json(json::parse("0.1")), "0.1");
+  EXPECT_EQ(canonical_json(json(0.1 + 0.2)), "0.30000000000000004");
+  EXPECT_EQ(canonical_json(json::parse("2.5e-5")), canonical_json(json::parse("0.000025")));
+  EXPECT_EQ(canonical_json(json::parse("1e300")), "1e+300");
+  // Every canonical number reads back to the same double.
+  for (double v : {0.1, 1.0 / 3, 5e-324, 1.7976931348623157e308, -2.5e-5, 123456789.125}) {
+    EXPECT_EQ(json::parse(canonical_number(v)).get<double>(), v) << canonical_number(v);
+  }
+}
+
+TEST(CanonicalJson, KeysSortedNoWhitespaceAsciiStrings) {
+  const json a = json::parse(R"({"b": [1, 2.0, {"y": 1, "x": "é"}], "a": true, "c": null})");
+  EXPECT_EQ(canonical_json(a), R"({"a":true,"b":[1,2,{"x":"\u00e9","y":1}],"c":null})");
+}
+
+TEST(Sha256, MatchesTheStandardTestVector) {
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+json resolved(const json& user) {
+  const scene::Resolution r = scene::resolve(user);
+  EXPECT_TRUE(r.ok()) << scene::format_errors(r.errors);
+  return r.scene.resolved;
+}
+
+TEST(RunId, SameResolvedSceneSameIdHoweverWritten) {
+  const json terse = {{"geometry", {{"element", "kneading"}}}};
+  // The same scene with defaults spelled out, integers as floats and keys in another order.
+  const json verbose = json::parse(R"({"fluid": {"fill_fraction": 1.0, "density_kg_m3": 1e3},
+      "geometry": {"stagger_deg": 30.0, "element": "kneading", "length_mm": 75}})");
+  EXPECT_EQ(run_id(resolved(terse)), run_id(resolved(verbose)));
+  EXPECT_EQ(run_id(resolved(terse)).size(), 64u);
+}
+
+TEST(RunId, ChangesWithAnyValueAndWithTheModelVersion) {
+  const json base = resolved({{"geometry", {{"element", "kneading"}}}});
+  json other = base;
+  other["geometry"]["stagger_deg"] = 60.0;
+  EXPECT_NE(run_id(base), run_id(other));
+  EXPECT_NE(run_id(base, "model-a"), run_id(base, "model-b"));
+  EXPECT_EQ(run_id(base), sha256_hex(canonical_json(identity_document(base))));
+  EXPECT_EQ(identity_document(base)["model_version"], TWINMIX_MODEL_VERSION);
+}
+
+}  // namespace
+}  // namespace twinmix::orchestrator
