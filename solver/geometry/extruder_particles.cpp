@@ -1,0 +1,244 @@
+#include "solver/geometry/extruder_particles.h"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "solver/geometry/extruder.h"
+#include "solver/geometry/fill_level.h"
+#include "solver/geometry/point_hash.h"
+#include "solver/geometry/sweep_distance.h"
+#include "solver/geometry/wall_layers.h"
+#include "solver/geometry/wall_sampling.h"
+#include "solver/sph/constants.h"
+
+namespace twinmix::geometry {
+namespace {
+
+constexpr double kMm = 1e-3;
+// A wall candidate is kept when its exact depth below the surface matches its layer to within
+// this (in dp): candidates placed from one piece's own sweep that a neighbouring piece covers or
+// exposes (near staggered faces) are dropped there, and the face candidates take over.
+constexpr double kLayerTolerance_dp = 0.02;
+// Vertex spacing of the polylines that carry the exact arcs, in dp.
+constexpr double kCurveVertexSpacing_dp = 0.01;
+// Rays that trace a layer's cross-section inside an impeller: 0.08 mm apart at the paper's tips.
+constexpr int kLevelCurveRays = 2048;
+// Phase steps below this are seams closed to rounding, not faces.
+constexpr double kStepTolerance_rad = 1e-9;
+
+// The cross-section curves of each layer of the impellers, shared by the pieces of equal twist.
+class LayerCurves {
+ public:
+  LayerCurves(const BooyProfile& profile, double dp) : profile_(profile), dp_(dp) {}
+  const ClosedCurve& get(double twist, double depth) {
+    const auto key = std::make_pair(twist, depth);
+    auto it = curves_.find(key);
+    if (it != curves_.end()) return it->second;
+    if (depth == 0) {
+      return curves_.emplace(key, ClosedCurve::from_arcs(profile_.arcs(), kCurveVertexSpacing_dp * dp_))
+          .first->second;
+    }
+    const BooyProfile& p = profile_;
+    const auto sd = [&p, twist](const Vec2& q) { return helical_signed_distance(p, q, twist); };
+    return curves_.emplace(key, inner_level_curve(sd, depth, p.tip_radius_m(), kLevelCurveRays, true))
+        .first->second;
+  }
+
+ private:
+  const BooyProfile& profile_;
+  double dp_;
+  std::map<std::pair<double, double>, ClosedCurve> curves_;
+};
+
+// Keeps the candidates that lie on their layer, no two closer than kMinWallSpacing_dp.
+std::vector<WallPoint> settle_layer(const std::vector<WallPoint>& candidates, double depth,
+                                    double dp, double L,
+                                    const std::function<double(const Eigen::Vector3d&)>& sd) {
+  std::vector<char> on_layer(candidates.size());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    on_layer[i] = std::abs(sd(candidates[i].position) + depth) <= kLayerTolerance_dp * dp;
+  }
+  PointHash kept(kMinWallSpacing_dp * dp, L);
+  std::vector<WallPoint> out;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (!on_layer[i] || kept.any_within(candidates[i].position, kMinWallSpacing_dp * dp)) continue;
+    kept.insert(candidates[i].position);
+    out.push_back(candidates[i]);
+  }
+  return out;
+}
+
+std::vector<WallPoint> barrel_layer(const ExtruderGeometry& g, double depth, double dp) {
+  const ClosedCurve curve =
+      ClosedCurve::from_arcs(g.barrel().boundary(depth), kCurveVertexSpacing_dp * dp);
+  return sample_sweep(curve, Sweep{Vec2::Zero(), 0, g.length_m(), 0, 0}, dp, false);
+}
+
+// One layer of an impeller: rows along each piece's sweep, then the faces between staggered
+// pieces (whose rims the rows of both pieces carry), kept where they lie at the layer's depth and
+// thinned to kMinWallSpacing_dp in that order.
+std::vector<WallPoint> impeller_layer(const Impeller& imp, LayerCurves& curves, double depth,
+                                      double dp) {
+  const AxialLayout& layout = imp.layout();
+  const auto& pieces = layout.pieces();
+  const double L = layout.length_m(), offset = imp.phase_offset_rad();
+  const auto step_before = [&](std::size_t k) {
+    return std::abs(layout.step_before_piece_rad(k % pieces.size())) > kStepTolerance_rad;
+  };
+  // Rows end on a join where the sweep changes (a step, or a screw meeting a disc): the rows of
+  // both pieces then meet along the join's curve instead of being cut off obliquely.
+  const auto edge_before = [&](std::size_t k) {
+    const AxialPiece& here = pieces[k % pieces.size()];
+    const AxialPiece& before = pieces[(k + pieces.size() - 1) % pieces.size()];
+    return step_before(k) || here.twist_rad_m != before.twist_rad_m;
+  };
+  std::vector<WallPoint> candidates;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const AxialPiece& piece = pieces[k];
+    Sweep sweep{imp.axis(), piece.z0_m, piece.z1_m, piece.phase0_rad + offset, piece.twist_rad_m};
+    sweep.edge_at_start = edge_before(k);
+    sweep.edge_at_end = edge_before(k + 1);
+    const auto rows = sample_sweep(curves.get(piece.twist_rad_m, depth), sweep, dp, true);
+    candidates.insert(candidates.end(), rows.begin(), rows.end());
+  }
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (!step_before(k)) continue;
+    const AxialPiece& before = pieces[k == 0 ? pieces.size() - 1 : k - 1];
+    const auto face = step_face_candidates(imp.profile(), imp.axis(), pieces[k].z0_m,
+                                           before.end_phase() + offset,
+                                           pieces[k].phase0_rad + offset, depth, dp);
+    candidates.insert(candidates.end(), face.begin(), face.end());
+  }
+  for (WallPoint& w : candidates) w.position.z() = layout.wrap_z(w.position.z());
+  const auto sd = [&](const Eigen::Vector3d& p) { return imp.signed_distance(p, 0, depth + dp); };
+  return settle_layer(candidates, depth, dp, L, sd);
+}
+
+// Lattice sites (spacing dp across, L / round(L / dp) along z) in the free space, at least dp/2
+// from every wall at t = 0.
+std::vector<Eigen::Vector3d> fluid_lattice(const ExtruderGeometry& g, double dp, double dz) {
+  const double L = g.length_m(), R = g.barrel().bore_radius_m(), half_c = g.centre_distance_m() / 2;
+  const int nz = static_cast<int>(std::lround(L / dz));
+  const long i0 = static_cast<long>(std::floor((-half_c - R) / dp));
+  const long i1 = static_cast<long>(std::ceil((half_c + R) / dp));
+  const long j0 = static_cast<long>(std::floor(-R / dp)), j1 = static_cast<long>(std::ceil(R / dp));
+  const long columns = (i1 - i0 + 1) * (j1 - j0 + 1);
+  std::vector<std::vector<Eigen::Vector3d>> per_column(columns);
+  const double clearance = dp / 2;
+#pragma omp parallel for schedule(dynamic, 8)
+  for (long c = 0; c < columns; ++c) {
+    const double x = (i0 + c / (j1 - j0 + 1) + 0.5) * dp, y = (j0 + c % (j1 - j0 + 1) + 0.5) * dp;
+    if (g.barrel().signed_distance(Vec2(x, y)) < clearance) continue;
+    for (int k = 0; k < nz; ++k) {
+      const Eigen::Vector3d p(x, y, (k + 0.5) * dz);
+      bool free = true;
+      for (int b = 0; b < 2 && free; ++b) free = g.impeller(b).signed_distance(p, 0, clearance) >= clearance;
+      if (free) per_column[c].push_back(p);
+    }
+  }
+  std::vector<Eigen::Vector3d> sites;
+  for (const auto& col : per_column) sites.insert(sites.end(), col.begin(), col.end());
+  return sites;
+}
+
+void add_warnings(const scene::Scene& scene, const ExtruderGeometry& g, sph::Setup& setup) {
+  const double dp = scene.resolution.dp_mm * kMm;
+  const auto mm = [](double m) { return std::to_string(m / kMm).substr(0, 6) + " mm"; };
+  // A clearance equal to dp (the paper's tips at dp = 1.5 mm) holds one particle.
+  const double below_dp = dp * (1 - 1e-9);
+  if (g.gap_m() < below_dp) {
+    setup.warnings.push_back("geometry.gap_mm: the gap between the impellers (" + mm(g.gap_m()) +
+                             ") is below dp (" + mm(dp) +
+                             "): no fluid particle fits in it and the wall particles close it");
+  }
+  if (g.tip_clearance_m() < below_dp) {
+    setup.warnings.push_back("geometry.barrel_radius_mm: the tip clearance R_b - R_t (" +
+                             mm(g.tip_clearance_m()) + ") is below dp (" + mm(dp) +
+                             "): no fluid particle fits between the tips and the barrel");
+  }
+  const double seam = g.layout().seam_mismatch_rad();
+  if (std::abs(seam) > kStepTolerance_rad && scene.geometry.accept_seam) {
+    setup.warnings.push_back("geometry.accept_seam: the impellers step by " +
+                             std::to_string(seam * 180 / M_PI) + " deg across the periodic boundary");
+  }
+}
+
+}  // namespace
+
+ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
+  const auto errors = check_extruder(scene);
+  if (!errors.empty()) throw std::invalid_argument(scene::format_errors(errors));
+  const ExtruderGeometry g(scene);
+  const double dp = scene.resolution.dp_mm * kMm, L = g.length_m();
+  const double rho0 = scene.fluid.density_kg_m3;
+  const bool partial = scene.fluid.fill_fraction < 1;
+
+  ExtruderParticles out;
+  sph::Setup& s = out.setup;
+  s.domain.lo = {0, 0, 0};
+  s.domain.hi = {0, 0, L};
+  s.domain.periodic = {false, false, true};
+  s.bodies.resize(kBodyCount);
+  for (int i = 0; i < 2; ++i) {
+    sph::RigidMotion& body = s.bodies[kLeftImpellerBody + i];
+    body.axis_point = Eigen::Vector3d(g.impeller(i).axis().x(), g.impeller(i).axis().y(), 0);
+    body.omega_rad_s = g.omega_rad_s();
+  }
+  const double gravity = scene.fluid.gravity_m_s2;
+  s.body_force_m_s2 = partial ? Eigen::Vector3d(0, -gravity, 0) : Eigen::Vector3d::Zero();
+  s.max_speed_m_s = partial ? kGravityWaveSpeed_m_s : std::abs(g.omega_rad_s()) * g.profile().tip_radius_m();
+  s.free_surface = partial;
+  add_warnings(scene, g, s);
+
+  // Walls, body by body and layer by layer (added after the fluid below).
+  struct Layered {
+    std::vector<WallPoint> points;
+    int body, layer;
+  };
+  std::vector<Layered> walls;
+  out.wall_layer_depth_m = wall_layer_depths_m(scene);
+  LayerCurves curves(g.profile(), dp);
+  for (std::size_t l = 0; l < out.wall_layer_depth_m.size(); ++l) {
+    walls.push_back({barrel_layer(g, out.wall_layer_depth_m[l], dp), kBarrelBody, int(l)});
+  }
+  for (int i = 0; i < 2; ++i) {
+    for (std::size_t l = 0; l < out.wall_layer_depth_m.size(); ++l) {
+      walls.push_back({impeller_layer(g.impeller(i), curves, out.wall_layer_depth_m[l], dp),
+                       kLeftImpellerBody + i, int(l)});
+    }
+  }
+
+  const double dz = L / std::max(1L, std::lround(L / dp));
+  std::vector<Eigen::Vector3d> sites = fluid_lattice(g, dp, dz);
+  out.full_lattice_count = sites.size();
+  out.fill_level_m = fill_level_m(g, scene.fluid.fill_fraction);
+  const sph::EquationOfStateCole eos = sph::derive_constants(scene, s).eos;
+  for (const Eigen::Vector3d& p : sites) {
+    if (!(p.y() < out.fill_level_m)) continue;
+    // Full: the paper's initial over-density; partial: at rest under gravity (hydrostatic).
+    const double rho = partial ? eos.density(rho0 * gravity * (out.fill_level_m - p.y()))
+                               : rho0 * (1 + scene.fluid.initial_overdensity);
+    s.particles.add_fluid(p.x(), p.y(), p.z(), rho * dp * dp * dz, rho);
+  }
+  out.fill_fraction_achieved =
+      sites.empty() ? 0 : double(s.particles.n_fluid) / double(out.full_lattice_count);
+  // A wall particle stands for a cell of dp^3: dp^2 of surface, dp of depth.
+  const double wall_mass = rho0 * dp * dp * dp;
+  for (const Layered& layer : walls) {
+    for (const WallPoint& w : layer.points) {
+      s.particles.add_wall(w.position.x(), w.position.y(), w.position.z(), w.normal.x(),
+                           w.normal.y(), w.normal.z(), wall_mass, rho0,
+                           static_cast<std::uint16_t>(layer.body));
+      out.wall_layer.push_back(layer.layer);
+    }
+  }
+  return out;
+}
+
+sph::Setup build_extruder(const scene::Scene& scene) {
+  return std::move(build_extruder_particles(scene).setup);
+}
+
+}  // namespace twinmix::geometry

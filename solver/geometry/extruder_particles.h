@@ -1,0 +1,29 @@
+// The particles of an extruder scene, with what the report and the tests need to know about them
+// beyond sph::Setup: the layer of each wall particle and the fill actually achieved.
+#pragma once
+
+#include <vector>
+
+#include "solver/geometry/extruder_geometry.h"
+#include "solver/scene/scene.h"
+#include "solver/sph/setup.h"
+
+namespace twinmix::geometry {
+
+// The gravity-wave speed the paper uses as V for partial fills (section 3: waves over the depth
+// R_b - R_s = 12.75 mm between barrel and root).
+constexpr double kGravityWaveSpeed_m_s = 0.5;
+
+struct ExtruderParticles {
+  sph::Setup setup;
+  std::vector<int> wall_layer;  // per wall particle (index i - n_fluid): 0 is nearest the fluid
+  std::vector<double> wall_layer_depth_m;  // depth of each layer below the wall surface
+  double fill_level_m;                  // y of the free surface; +infinity for a full fill
+  std::size_t full_lattice_count = 0;   // fluid lattice sites in the whole free space
+  double fill_fraction_achieved = 1;    // fluid particles / full_lattice_count
+};
+
+// Builds the particles of a scene that passed check_extruder (build_extruder keeps the setup).
+ExtruderParticles build_extruder_particles(const scene::Scene& scene);
+
+}  // namespace twinmix::geometry
