@@ -182,7 +182,7 @@ TEST(Store, CurvesAreStoredBitForBit) {
   EXPECT_EQ(run->progress, 1.0);
   std::map<std::string, std::optional<double>> metrics;
   for (const auto& [name, value] : store.metrics(claim->run_id)) metrics[name] = value;
-  EXPECT_EQ(metrics.at("error.couette_l2"), 0.012);
+  EXPECT_EQ(metrics.at("error_indicators.couette_l2"), 0.012);
   EXPECT_EQ(metrics.at("diagnostics.max_density_deviation"), 0.0031);
   EXPECT_EQ(metrics.count("diagnostics.note"), 0u);
 }
