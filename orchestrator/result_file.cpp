@@ -97,7 +97,8 @@ ResultRead parse_result(const json& r) {
       return read;
     }
   }
-  if (r.contains("error_indicators")) flatten_numbers(r["error_indicators"], "error_indicators", out.metrics);
+  if (r.contains("error_indicators"))
+    flatten_numbers(r["error_indicators"], "error_indicators", out.metrics);
   if (r.contains("diagnostics")) {
     out.diagnostics = r["diagnostics"];
     flatten_numbers(r["diagnostics"], "diagnostics", out.metrics);

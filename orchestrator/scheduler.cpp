@@ -63,8 +63,13 @@ Scheduler::~Scheduler() { stop(); }
 void Scheduler::start() {
   if (thread_.joinable()) return;
   lock_ = std::make_unique<OrchestratorLock>(store_.path());
-  std::filesystem::create_directories(runs_root_);
-  recover();
+  try {
+    std::filesystem::create_directories(runs_root_);
+    recover();
+  } catch (...) {
+    lock_.reset();
+    throw;
+  }
   stopping_ = false;
   thread_ = std::thread([this] { loop(); });
 }

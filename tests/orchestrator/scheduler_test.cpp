@@ -204,8 +204,8 @@ TEST_F(SchedulerTest, CancelStopsRunningAndQueuedRuns) {
   ExpandedStudy study = grid();
   study.points.resize(3);
   s->submit(study);
-  ASSERT_TRUE(testing::wait_for(
-      [&] { return store.study_status(study.study_id)->counts.running == 1; }, 10s));
+  // The child is up (it has logged its launch and is sleeping), not merely claimed.
+  ASSERT_TRUE(testing::wait_for([&] { return launch_count() == 1; }, 10s));
   const auto started = std::chrono::steady_clock::now();
   const CancelOutcome out = s->cancel(study.study_id);
   EXPECT_EQ(out.cancelled_running.size(), 1u);
