@@ -17,9 +17,9 @@ constexpr auto kSettledPoll = std::chrono::milliseconds(250);
 std::string last_line(const std::string& text) {
   const auto end = text.find_last_not_of('\n');
   if (end == std::string::npos) return "";
-  const auto start = text.rfind('\n', end);
-  return text.substr(start == std::string::npos ? 0 : start + 1,
-                     end - (start == std::string::npos ? 0 : start + 1) + 1);
+  const auto newline = text.rfind('\n', end);
+  const auto from = newline == std::string::npos ? 0 : newline + 1;
+  return text.substr(from, end + 1 - from);
 }
 
 std::string describe_failure(const ExitInfo& exit, const ResultRead& read) {

@@ -2,8 +2,9 @@
 // and imports their results. One Scheduler per database and process (it holds <db>.lock); an HTTP
 // service creates one beside its Store and calls submit() and cancel() from its handler threads.
 //
-// Thread safety: start(), stop(), submit(), cancel() and wait_until_settled() may be called from
-// any thread. The backend is used only by the scheduler's own thread, which also calls the
+// Thread safety: submit(), cancel() and wait_until_settled() may be called from any thread, at
+// any time; start() and stop() from the thread that owns the Scheduler (not concurrently with
+// each other). The backend is used only by the scheduler's own thread, which also calls the
 // listener. Status queries go to the Store directly (it is thread-safe).
 //
 // Policy: a failed attempt (non-zero exit, a signal, no result) is retried until the run has

@@ -97,6 +97,17 @@ TEST_F(SchedulerTest, GridRunsOnceEachAndResubmissionStartsNone) {
     EXPECT_TRUE(std::filesystem::exists(run_dir.result_file()));
     EXPECT_NE(testing::read_text(run_dir.log_file(1)).find("not progress"), std::string::npos);
   }
+  // One value of one point changed: exactly one more child.
+  json list = {{"name", "list"}, {"base", testing::channel_scene()}, {"points", json::array()}};
+  for (const auto& p : study.points) list["points"].push_back(p.parameters);
+  list["points"][2]["drive.wall_speed_m_s"] = 1e-5;
+  const ExpandedStudy changed = expand_study(list, "");
+  ASSERT_TRUE(changed.ok()) << format_study_errors(changed.errors);
+  EXPECT_EQ(s->submit(changed).started(), 1u);
+  ASSERT_TRUE(s->wait_until_settled(changed.study_id, 30s));
+  EXPECT_EQ(launch_count(), 7u);
+  EXPECT_EQ(store.study_status(changed.study_id)->counts.completed, 6);
+
   // The provenance of each run: the child's record, then what the orchestrator knows.
   const auto provenance = store.provenance(study.points[0].run_id);
   ASSERT_EQ(provenance.size(), 1u);
