@@ -41,12 +41,14 @@ scene::Scene bench_scene() {
 const sph::Simulation& shared_sim(int n) {
   static std::map<int, std::unique_ptr<sph::Simulation>> cache;
   auto& slot = cache[n];
-  if (!slot) slot = std::make_unique<sph::Simulation>(bench_scene(), test_lattice::flow_box(n, kDp, kSpeed));
+  if (!slot)
+    slot = std::make_unique<sph::Simulation>(bench_scene(), test_lattice::flow_box(n, kDp, kSpeed));
   return *slot;
 }
 
 std::string scratch_dir() {
-  const std::string dir = (std::filesystem::temp_directory_path() / "twinmix_analysis_bench").string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "twinmix_analysis_bench").string();
   std::filesystem::create_directories(dir);
   return dir;
 }

@@ -9,7 +9,9 @@
 namespace twinmix::analysis {
 namespace {
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 }  // namespace
 
@@ -40,7 +42,8 @@ void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, nlohmann::json& 
       {"max_density_deviation", std::max(max_density_deviation_, final_deviation)},
       {"final_density_deviation", final_deviation},
       {"mass_relative_change", number_or_null(fluid_mass(ps) / mass0_kg_ - 1)},
-      {"fluid_particles_lost", static_cast<long long>(fluid0_) - static_cast<long long>(ps.n_fluid)},
+      {"fluid_particles_lost",
+       static_cast<long long>(fluid0_) - static_cast<long long>(ps.n_fluid)},
       {"max_volume_relative_change", max_volume_change_},
       {"final_volume_relative_change", number_or_null(fluid_volume(ps) / volume0_m3_ - 1)},
       {"max_particles_inside_solid", max_inside_},
@@ -49,8 +52,9 @@ void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, nlohmann::json& 
       {"final_particles_escaped", last_escaped_},
       {"last_checked_s", last_output_s_},
       {"non_finite_particles", count_non_finite(ps)},
-      {"inside_solid_test", "nearest wall particle within dp, fluid behind its tangent plane by more "
-                            "than 0.25 dp; escaped: more than dp outside the wall box along a non-periodic axis"}};
+      {"inside_solid_test",
+       "nearest wall particle within dp, fluid behind its tangent plane by more "
+       "than 0.25 dp; escaped: more than dp outside the wall box along a non-periodic axis"}};
 }
 
 }  // namespace twinmix::analysis

@@ -10,7 +10,8 @@ class ErrorIndicatorAnalysis : public Analysis {
  public:
   explicit ErrorIndicatorAnalysis(const sph::Simulation& sim);
   void at_output(const sph::Simulation& sim) override;
-  void finish(const sph::Simulation& sim, nlohmann::json& result, const std::string& out_dir) override;
+  void finish(const sph::Simulation& sim, nlohmann::json& result,
+              const std::string& out_dir) override;
 
  private:
   double mass0_kg_, volume0_m3_;

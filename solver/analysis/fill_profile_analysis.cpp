@@ -18,7 +18,8 @@ FillProfileAnalysis::FillProfileAnalysis(const scene::Scene& scene, const sph::S
       slab_m_(sim.constants().dp_m),
       free_volume_per_bin_m3_(fluid_volume(sim.particles()) / scene.fluid.fill_fraction / bins_) {
   if (!sim.domain().periodic[2]) {
-    throw std::invalid_argument("analysis.fill_profile_bins: the fill profile needs a periodic z axis");
+    throw std::invalid_argument(
+        "analysis.fill_profile_bins: the fill profile needs a periodic z axis");
   }
 }
 
@@ -42,8 +43,9 @@ void FillProfileAnalysis::finish(const sph::Simulation& sim, nlohmann::json& res
       {"z_mm", z_mm},
       {"t_s", t_s_},
       {"fraction", fraction_},
-      {"method", "fluid volume m/rho per bin (each particle spread over its dp slab) / free volume "
-                 "of the bin; free volume = fluid volume at t = 0 / fluid.fill_fraction"}};
+      {"method",
+       "fluid volume m/rho per bin (each particle spread over its dp slab) / free volume "
+       "of the bin; free volume = fluid volume at t = 0 / fluid.fill_fraction"}};
   if (out_dir.empty()) return;
   const std::string path = out_dir + "/fill_profile.csv";
   std::ofstream out(path);

@@ -18,7 +18,8 @@ class FillProfileAnalysis : public Analysis {
  public:
   FillProfileAnalysis(const scene::Scene& scene, const sph::Simulation& sim);
   void at_output(const sph::Simulation& sim) override;
-  void finish(const sph::Simulation& sim, nlohmann::json& result, const std::string& out_dir) override;
+  void finish(const sph::Simulation& sim, nlohmann::json& result,
+              const std::string& out_dir) override;
 
  private:
   int bins_;

@@ -11,7 +11,9 @@ namespace {
 // A window closes at an output within this fraction of T before its nominal end (round-off).
 constexpr double kWindowEndTolerance = 1e-9;
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 }  // namespace
 
@@ -35,7 +37,8 @@ void FtleAnalysis::close_window(const sph::Simulation& sim) {
   sph::Particles start;  // slot order: index = identity
   start.x = tracker_.start_x(), start.y = tracker_.start_y(), start.z = tracker_.start_z();
   start.n_fluid = n;
-  field_ = ftle_field(start, sim.domain(), tracker_.dx(), tracker_.dy(), tracker_.dz(), T, radius_m_);
+  field_ =
+      ftle_field(start, sim.domain(), tracker_.dx(), tracker_.dy(), tracker_.dz(), T, radius_m_);
   field_x_ = std::move(start.x), field_y_ = std::move(start.y), field_z_ = std::move(start.z);
   field_start_s_ = start_s_, field_end_s_ = sim.time();
 
@@ -67,8 +70,9 @@ void FtleAnalysis::finish(const sph::Simulation&, nlohmann::json& result, const 
   result["diagnostics"]["ftle"] = {
       {"window_s", window_s_},
       {"fit_radius_m", radius_m_},
-      {"method", "least-squares F over neighbours within 2h at the window start (eqs. 12-14); "
-                 "sigma = ln(largest singular value of F) / T; eq11 = ln(max |eig F|) / T"},
+      {"method",
+       "least-squares F over neighbours within 2h at the window start (eqs. 12-14); "
+       "sigma = ln(largest singular value of F) / T; eq11 = ln(max |eig F|) / T"},
       {"windows", windows}};
 }
 

@@ -14,7 +14,8 @@ class FtleAnalysis : public Analysis {
  public:
   FtleAnalysis(const scene::Scene& scene, const sph::Simulation& sim);
   void at_output(const sph::Simulation& sim) override;
-  void finish(const sph::Simulation& sim, nlohmann::json& result, const std::string& out_dir) override;
+  void finish(const sph::Simulation& sim, nlohmann::json& result,
+              const std::string& out_dir) override;
 
   // The field of the last closed window, by identity (empty before the first window closes),
   // and the fluid positions at that window's start, where the forward FTLE field lives.

@@ -18,8 +18,8 @@ bool is_extruder(const std::string& element) {
 }  // namespace
 
 std::vector<std::unique_ptr<Analysis>> make_analyses(const scene::Scene& scene,
-                                                      const sph::Simulation& sim,
-                                                      const std::string& out_dir) {
+                                                     const sph::Simulation& sim,
+                                                     const std::string& out_dir) {
   const nlohmann::json& a = scene.analysis;
   std::vector<std::unique_ptr<Analysis>> list;
   list.push_back(std::make_unique<ErrorIndicatorAnalysis>(sim));

@@ -11,7 +11,9 @@ namespace {
 
 constexpr double kDefaultLengthOverH = 2.0;  // L = 2h, the paper's section 3
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 }  // namespace
 
@@ -41,7 +43,8 @@ void MixingAnalysis::at_output(const sph::Simulation& sim) {
   mean_two_.push_back(by_id(v[1], local_two_));
 }
 
-void MixingAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result, const std::string&) {
+void MixingAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result,
+                            const std::string&) {
   nlohmann::json one = nlohmann::json::array(), two = nlohmann::json::array();
   for (std::size_t k = 0; k < t_s_.size(); ++k) {
     one.push_back(number_or_null(mean_one_[k]));
@@ -49,7 +52,8 @@ void MixingAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result, 
   }
   result["curves"] = {{"t_s", t_s_}, {"volume_one", one}, {"volume_two", two}};
   std::size_t n_one = 0, n_two = 0;
-  for (std::size_t s = 0; s < volumes_.one.size(); ++s) n_one += volumes_.one[s], n_two += volumes_.two[s];
+  for (std::size_t s = 0; s < volumes_.one.size(); ++s)
+    n_one += volumes_.one[s], n_two += volumes_.two[s];
   result["diagnostics"]["mixing"] = {
       {"length_m", length_m_},
       {"length_over_h", length_m_ / sim.constants().h_m},
@@ -57,8 +61,9 @@ void MixingAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result, 
       {"volume_one_particles", n_one},
       {"volume_two_particles", n_two},
       {"fluid_particles", volumes_.one.size()},
-      {"reading", "eq. (8) with unit colour-ratio vectors, averaged over the volume's particles "
-                  "(docs/paper-notes.md)"}};
+      {"reading",
+       "eq. (8) with unit colour-ratio vectors, averaged over the volume's particles "
+       "(docs/paper-notes.md)"}};
 }
 
 }  // namespace twinmix::analysis

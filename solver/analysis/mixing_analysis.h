@@ -12,7 +12,8 @@ class MixingAnalysis : public Analysis {
  public:
   MixingAnalysis(const scene::Scene& scene, const sph::Simulation& sim);
   void at_output(const sph::Simulation& sim) override;
-  void finish(const sph::Simulation& sim, nlohmann::json& result, const std::string& out_dir) override;
+  void finish(const sph::Simulation& sim, nlohmann::json& result,
+              const std::string& out_dir) override;
 
   // Local M at the last output, by identity; NaN for particles outside the volume.
   const std::vector<double>& local_one() const { return local_one_; }

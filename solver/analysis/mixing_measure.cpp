@@ -13,7 +13,8 @@ constexpr double kRadiusTieTolerance = 1e-9;
 
 void check_field(const ColourField& field, std::size_t n) {
   if (field.colours < 2) throw std::invalid_argument("mixing measure: needs at least two colours");
-  if (field.colour.size() != n) throw std::invalid_argument("mixing measure: one colour per particle");
+  if (field.colour.size() != n)
+    throw std::invalid_argument("mixing measure: one colour per particle");
 }
 
 }  // namespace
@@ -33,7 +34,8 @@ double mixing_minimum(const std::vector<double>& unit_global) {
 }
 
 // Eq. (8) with s_g . s_g = 1.
-double mixing_value(const double* local_counts, const std::vector<double>& unit_global, double m_min) {
+double mixing_value(const double* local_counts, const std::vector<double>& unit_global,
+                    double m_min) {
   double dot = 0, norm2 = 0;
   for (std::size_t k = 0; k < unit_global.size(); ++k) {
     dot += local_counts[k] * unit_global[k];
@@ -77,9 +79,12 @@ std::vector<double> local_mixing(const sph::Particles& ps, const sph::NeighbourG
 
 std::vector<VolumeMixing> local_mixing_volumes(const sph::Particles& ps,
                                                const sph::NeighbourGrid& grid,
-                                               const std::vector<std::uint8_t>& member, int volumes) {
-  if (volumes < 1 || volumes > kMaxVolumes) throw std::invalid_argument("mixing measure: 1 to 8 volumes");
-  if (member.size() != ps.size()) throw std::invalid_argument("mixing measure: one mask per particle");
+                                               const std::vector<std::uint8_t>& member,
+                                               int volumes) {
+  if (volumes < 1 || volumes > kMaxVolumes)
+    throw std::invalid_argument("mixing measure: 1 to 8 volumes");
+  if (member.size() != ps.size())
+    throw std::invalid_argument("mixing measure: one mask per particle");
   const std::size_t n = ps.size();
   std::vector<std::vector<double>> s_g(volumes);
   std::vector<double> m_min(volumes);

@@ -27,7 +27,8 @@ std::vector<double> unit_ratio(const std::vector<double>& counts);
 double mixing_minimum(const std::vector<double>& unit_global);
 
 // Eq. (8) for one sub-region, from its colour counts (unit_global.size() of them).
-double mixing_value(const double* local_counts, const std::vector<double>& unit_global, double m_min);
+double mixing_value(const double* local_counts, const std::vector<double>& unit_global,
+                    double m_min);
 inline double mixing_value(const std::vector<double>& local_counts,
                            const std::vector<double>& unit_global, double m_min) {
   return mixing_value(local_counts.data(), unit_global, m_min);
@@ -61,7 +62,8 @@ struct VolumeMixing {
 
 std::vector<VolumeMixing> local_mixing_volumes(const sph::Particles& ps,
                                                const sph::NeighbourGrid& grid,
-                                               const std::vector<std::uint8_t>& member, int volumes);
+                                               const std::vector<std::uint8_t>& member,
+                                               int volumes);
 
 // The arithmetic mean, summed serially in order (NaN for an empty list).
 double ordered_mean(const std::vector<double>& values);

@@ -47,8 +47,10 @@ PlaneSample sample_plane(const PlaneGrid& grid, const sph::Particles& ps, const 
     const double dz = domain.wrap_delta(2, ps.z[b] - grid.z_m);
     if (std::abs(dz) >= support) continue;
     const double volume = ps.mass[b] / ps.rho[b];
-    const std::vector<Column> cols_x = columns(grid.x0_m, grid.nx, ps.x[b], 0, grid, domain, support);
-    const std::vector<Column> cols_y = columns(grid.y0_m, grid.ny, ps.y[b], 1, grid, domain, support);
+    const std::vector<Column> cols_x =
+        columns(grid.x0_m, grid.nx, ps.x[b], 0, grid, domain, support);
+    const std::vector<Column> cols_y =
+        columns(grid.y0_m, grid.ny, ps.y[b], 1, grid, domain, support);
     for (const Column& cy : cols_y) {
       for (const Column& cx : cols_x) {
         const double r = std::sqrt(cx.offset * cx.offset + cy.offset * cy.offset + dz * dz);

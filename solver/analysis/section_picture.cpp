@@ -15,8 +15,8 @@ constexpr double kTitlePx = 30;
 constexpr double kBarWidthPx = 18;
 constexpr double kBarGapPx = 20;
 constexpr double kBarLabelPx = 110;
-constexpr int kColourLevels = 64;   // cells of one level are merged into one rectangle
-constexpr int kArrowsAcross = 32;   // about this many arrows along x
+constexpr int kColourLevels = 64;  // cells of one level are merged into one rectangle
+constexpr int kArrowsAcross = 32;  // about this many arrows along x
 constexpr int kBarTicks = 5;
 
 using Rgb = std::array<double, 3>;
@@ -27,12 +27,16 @@ struct Stop {
 };
 
 // viridis (matplotlib) sampled at nine points
-constexpr Stop kViridis[] = {{0.0, {68, 1, 84}},      {0.125, {72, 40, 120}},  {0.25, {62, 73, 137}},
-                             {0.375, {49, 104, 142}}, {0.5, {38, 130, 142}},   {0.625, {31, 158, 137}},
-                             {0.75, {53, 183, 121}},  {0.875, {110, 206, 88}}, {1.0, {253, 231, 37}}};
+constexpr Stop kViridis[] = {
+    {0.0, {68, 1, 84}},      {0.125, {72, 40, 120}},  {0.25, {62, 73, 137}},
+    {0.375, {49, 104, 142}}, {0.5, {38, 130, 142}},   {0.625, {31, 158, 137}},
+    {0.75, {53, 183, 121}},  {0.875, {110, 206, 88}}, {1.0, {253, 231, 37}}};
 // RdBu reversed (ColorBrewer)
-constexpr Stop kDiverging[] = {{0.0, {33, 102, 172}},   {0.25, {103, 169, 207}}, {0.5, {247, 247, 247}},
-                               {0.75, {239, 138, 98}}, {1.0, {178, 24, 43}}};
+constexpr Stop kDiverging[] = {{0.0, {33, 102, 172}},
+                               {0.25, {103, 169, 207}},
+                               {0.5, {247, 247, 247}},
+                               {0.75, {239, 138, 98}},
+                               {1.0, {178, 24, 43}}};
 
 template <std::size_t N>
 std::string interpolate(const Stop (&stops)[N], double t) {
@@ -42,7 +46,8 @@ std::string interpolate(const Stop (&stops)[N], double t) {
   const Stop &a = stops[k - 1], &b = stops[k];
   const double f = (t - a.t) / (b.t - a.t);
   char out[8];
-  std::snprintf(out, sizeof out, "#%02x%02x%02x", int(std::lround(a.rgb[0] + f * (b.rgb[0] - a.rgb[0]))),
+  std::snprintf(out, sizeof out, "#%02x%02x%02x",
+                int(std::lround(a.rgb[0] + f * (b.rgb[0] - a.rgb[0]))),
                 int(std::lround(a.rgb[1] + f * (b.rgb[1] - a.rgb[1]))),
                 int(std::lround(a.rgb[2] + f * (b.rgb[2] - a.rgb[2]))));
   return out;
@@ -62,10 +67,14 @@ std::string number(double v) {
 std::string escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -97,8 +106,8 @@ void draw_cells(std::ostream& out, const HeatMap& m, const Frame& f) {
         ++end;
       }
       out << "<rect x=\"" << number(f.left + i * cell) << "\" y=\""
-          << number(f.top + f.height - (j + 1) * cell) << "\" width=\"" << number((end - i) * cell + 0.3)
-          << "\" height=\"" << number(cell + 0.3) << "\" fill=\""
+          << number(f.top + f.height - (j + 1) * cell) << "\" width=\""
+          << number((end - i) * cell + 0.3) << "\" height=\"" << number(cell + 0.3) << "\" fill=\""
           << scale_colour(m.scale, (level + 0.5) / kColourLevels) << "\"/>\n";
       i = end;
     }
@@ -132,7 +141,8 @@ void draw_walls(std::ostream& out, const HeatMap& m, const Frame& f) {
   const double radius_px = std::max(0.8, 0.3 * m.spacing_mm * f.scale);
   for (std::size_t k = 0; k < m.wall_x_mm.size() && k < m.wall_y_mm.size(); ++k) {
     out << "<circle cx=\"" << number(f.px(m.wall_x_mm[k], m)) << "\" cy=\""
-        << number(f.py(m.wall_y_mm[k], m)) << "\" r=\"" << number(radius_px) << "\" fill=\"#404040\"/>\n";
+        << number(f.py(m.wall_y_mm[k], m)) << "\" r=\"" << number(radius_px)
+        << "\" fill=\"#404040\"/>\n";
   }
 }
 
@@ -154,8 +164,8 @@ void draw_colour_bar(std::ostream& out, const HeatMap& m, const Frame& f) {
   }
   const double lx = x + kBarWidthPx + 50, ly = top + h / 2;
   out << "<text x=\"" << number(lx) << "\" y=\"" << number(ly) << "\" font-size=\"12\" "
-      << "text-anchor=\"middle\" transform=\"rotate(90 " << number(lx) << " " << number(ly) << ")\">"
-      << escape(m.unit) << "</text>\n";
+      << "text-anchor=\"middle\" transform=\"rotate(90 " << number(lx) << " " << number(ly)
+      << ")\">" << escape(m.unit) << "</text>\n";
 }
 
 void draw_axes(std::ostream& out, const HeatMap& m, const Frame& f) {
@@ -175,8 +185,8 @@ void draw_axes(std::ostream& out, const HeatMap& m, const Frame& f) {
       << "<text x=\"" << number(f.left - 5) << "\" y=\"" << number(f.top + 10)
       << "\" font-size=\"11\" text-anchor=\"end\">" << number(y_hi) << "</text>\n"
       << "<text x=\"" << number(f.left - 30) << "\" y=\"" << number(f.top + f.height / 2)
-      << "\" font-size=\"12\" text-anchor=\"middle\" transform=\"rotate(-90 "
-      << number(f.left - 30) << " " << number(f.top + f.height / 2) << ")\">y (mm)</text>\n";
+      << "\" font-size=\"12\" text-anchor=\"middle\" transform=\"rotate(-90 " << number(f.left - 30)
+      << " " << number(f.top + f.height / 2) << ")\">y (mm)</text>\n";
 }
 
 }  // namespace
@@ -203,8 +213,8 @@ std::string render_svg(const HeatMap& m) {
       << "<defs><marker id=\"head\" markerWidth=\"6\" markerHeight=\"6\" refX=\"5\" refY=\"3\" "
       << "orient=\"auto\"><path d=\"M0,0 L6,3 L0,6 z\" fill=\"black\"/></marker></defs>\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << number(f.left) << "\" y=\"" << number(kMarginPx)
-      << "\" font-size=\"14\">" << escape(m.title) << "</text>\n"
+      << "<text x=\"" << number(f.left) << "\" y=\"" << number(kMarginPx) << "\" font-size=\"14\">"
+      << escape(m.title) << "</text>\n"
       << "<rect x=\"" << number(f.left) << "\" y=\"" << number(f.top) << "\" width=\""
       << number(f.width) << "\" height=\"" << number(f.height) << "\" fill=\"#d0d0d0\"/>\n";
   draw_cells(out, m, f);

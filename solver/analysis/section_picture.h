@@ -19,8 +19,8 @@ struct HeatMap {
   double x0_mm = 0, y0_mm = 0, spacing_mm = 1;
   std::vector<double> values;  // nx * ny, i fastest; NaN cells are not drawn
   ColourScale scale = ColourScale::Sequential;
-  double lo = 0, hi = 1;       // colour range
-  std::vector<double> arrow_u, arrow_v;  // optional in-plane direction field (same layout)
+  double lo = 0, hi = 1;                     // colour range
+  std::vector<double> arrow_u, arrow_v;      // optional in-plane direction field (same layout)
   std::vector<double> wall_x_mm, wall_y_mm;  // optional wall points, drawn as dark dots
 };
 

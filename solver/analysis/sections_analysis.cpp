@@ -50,7 +50,7 @@ PlaneGrid section_grid(const sph::Simulation& sim, double z_m) {
 
 struct Section {
   PlaneGrid grid;
-  std::vector<double> vx, vy, vz, ftle;  // m/s and 1/s per grid point, NaN outside the fluid
+  std::vector<double> vx, vy, vz, ftle;      // m/s and 1/s per grid point, NaN outside the fluid
   std::vector<double> wall_x_mm, wall_y_mm;  // wall particles within dp of the plane
 };
 
@@ -64,9 +64,10 @@ Section sample_section(const sph::Simulation& sim, double z_m, const FtleAnalysi
   }
   const sph::Particles fluid = fluid_positions(ps);
   const std::size_t n = ps.n_fluid;
-  const std::vector<double> vx(ps.vx.begin(), ps.vx.begin() + n), vy(ps.vy.begin(), ps.vy.begin() + n),
-      vz(ps.vz.begin(), ps.vz.begin() + n);
-  PlaneSample v = sample_plane(s.grid, fluid, sim.domain(), sim.constants().kernel, {&vx, &vy, &vz});
+  const std::vector<double> vx(ps.vx.begin(), ps.vx.begin() + n),
+      vy(ps.vy.begin(), ps.vy.begin() + n), vz(ps.vz.begin(), ps.vz.begin() + n);
+  PlaneSample v =
+      sample_plane(s.grid, fluid, sim.domain(), sim.constants().kernel, {&vx, &vy, &vz});
   s.vx = std::move(v.fields[0]), s.vy = std::move(v.fields[1]), s.vz = std::move(v.fields[2]);
   s.ftle.assign(s.grid.size(), kNaN);
   if (ftle && ftle->has_field()) {
@@ -75,9 +76,11 @@ Section sample_section(const sph::Simulation& sim, double z_m, const FtleAnalysi
     sph::Particles start;
     start.x = ftle->field_x(), start.y = ftle->field_y(), start.z = ftle->field_z();
     start.mass.resize(n), start.rho.resize(n);
-    for (std::size_t i = 0; i < n; ++i) start.mass[slot[i]] = ps.mass[i], start.rho[slot[i]] = ps.rho[i];
+    for (std::size_t i = 0; i < n; ++i)
+      start.mass[slot[i]] = ps.mass[i], start.rho[slot[i]] = ps.rho[i];
     start.n_fluid = n;
-    PlaneSample f = sample_plane(s.grid, start, sim.domain(), sim.constants().kernel, {&ftle->field().sigma});
+    PlaneSample f =
+        sample_plane(s.grid, start, sim.domain(), sim.constants().kernel, {&ftle->field().sigma});
     // Only where the current state has fluid, so that all pictures share one outline.
     for (std::size_t p = 0; p < s.grid.size(); ++p) {
       if (!std::isnan(s.vz[p])) s.ftle[p] = f.fields[0][p];
@@ -163,16 +166,19 @@ void SectionsAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result
       ++fluid_points;
       peak = std::max(peak, speed[p]);
       sum_vz += axial[p], sum_abs_vz += std::abs(axial[p]);
-      if (!std::isnan(s.ftle[p])) ++ftle_points, ftle_sum += s.ftle[p], ftle_max = std::max(ftle_max, s.ftle[p]);
+      if (!std::isnan(s.ftle[p]))
+        ++ftle_points, ftle_sum += s.ftle[p], ftle_max = std::max(ftle_max, s.ftle[p]);
     }
     const double cell_mm2 = std::pow(s.grid.spacing_m * kMmPerM, 2);
     nlohmann::json entry = {
         {"z_mm", s.grid.z_m * kMmPerM},
         {"t_s", sim.time()},
-        {"grid", {{"nx", s.grid.nx}, {"ny", s.grid.ny}, {"spacing_mm", s.grid.spacing_m * kMmPerM}}},
+        {"grid",
+         {{"nx", s.grid.nx}, {"ny", s.grid.ny}, {"spacing_mm", s.grid.spacing_m * kMmPerM}}},
         {"fluid_area_mm2", double(fluid_points) * cell_mm2},
         {"peak_in_plane_speed_mm_s", fluid_points ? nlohmann::json(peak) : nlohmann::json()},
-        {"mean_axial_velocity_mm_s", fluid_points ? nlohmann::json(sum_vz / fluid_points) : nlohmann::json()},
+        {"mean_axial_velocity_mm_s",
+         fluid_points ? nlohmann::json(sum_vz / fluid_points) : nlohmann::json()},
         {"mean_abs_axial_velocity_mm_s",
          fluid_points ? nlohmann::json(sum_abs_vz / fluid_points) : nlohmann::json()}};
     if (ftle_points) {
@@ -182,7 +188,8 @@ void SectionsAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result
     if (!dir.empty()) {
       const std::string base = section_name(s.grid.z_m * kMmPerM);
       char where[96];
-      std::snprintf(where, sizeof where, "z = %.2f mm, t = %.3g s", s.grid.z_m * kMmPerM, sim.time());
+      std::snprintf(where, sizeof where, "z = %.2f mm, t = %.3g s", s.grid.z_m * kMmPerM,
+                    sim.time());
       write_csv(dir + "/" + base + ".csv", s, sim.time());
       HeatMap in_plane = heat_map(s, std::string("in-plane velocity, ") + where,
                                   "in-plane speed (mm/s)", speed, ColourScale::Sequential);

@@ -15,7 +15,8 @@ class SectionsAnalysis : public Analysis {
   // ftle may be null (no FTLE in the sections then).
   SectionsAnalysis(const scene::Scene& scene, const sph::Simulation& sim, const FtleAnalysis* ftle);
   void at_output(const sph::Simulation&) override {}
-  void finish(const sph::Simulation& sim, nlohmann::json& result, const std::string& out_dir) override;
+  void finish(const sph::Simulation& sim, nlohmann::json& result,
+              const std::string& out_dir) override;
 
  private:
   std::vector<double> z_mm_;

@@ -23,8 +23,9 @@ sph::Particles snapshot_state(const sph::Particles& ps) {
 }
 
 // A per-identity fluid value spread over all particles (walls get `wall_value`).
-io::Field by_particle(std::string name, const sph::Particles& ps, const std::vector<std::uint32_t>& slot,
-                      const std::vector<double>& by_id, double wall_value) {
+io::Field by_particle(std::string name, const sph::Particles& ps,
+                      const std::vector<std::uint32_t>& slot, const std::vector<double>& by_id,
+                      double wall_value) {
   io::Field f{std::move(name), 1, std::vector<double>(ps.size(), wall_value)};
   for (std::size_t i = 0; i < ps.n_fluid; ++i) f.values[i] = by_id[slot[i]];
   return f;
@@ -59,23 +60,25 @@ std::vector<io::Field> SnapshotAnalysis::extra_fields(const sph::Particles& ps) 
     const std::vector<double> none(ps.n_fluid, kNaN);
     const bool has = ftle_->has_field();
     fields.push_back(by_particle("ftle", ps, slot, has ? ftle_->field().sigma : none, kNaN));
-    fields.push_back(by_particle("ftle_eq11", ps, slot, has ? ftle_->field().sigma_eq11 : none, kNaN));
+    fields.push_back(
+        by_particle("ftle_eq11", ps, slot, has ? ftle_->field().sigma_eq11 : none, kNaN));
   }
   return fields;
 }
 
-void SnapshotAnalysis::write(double t_s, const sph::Particles& ps, const std::vector<io::Field>& fields,
-                             const std::string& out_dir) {
+void SnapshotAnalysis::write(double t_s, const sph::Particles& ps,
+                             const std::vector<io::Field>& fields, const std::string& out_dir) {
   if (!series_) series_ = std::make_unique<io::SnapshotSeries>(out_dir + "/" + kDirectory, kSeries);
   const std::string path = series_->add(t_s, ps, fields);
-  written_.push_back({{"t_s", t_s},
-                      {"file", std::string(kDirectory) + "/" +
-                                   std::filesystem::path(path).filename().string()}});
+  written_.push_back(
+      {{"t_s", t_s},
+       {"file", std::string(kDirectory) + "/" + std::filesystem::path(path).filename().string()}});
 }
 
 void SnapshotAnalysis::at_output(const sph::Simulation& sim) {
   bool due = false;
-  while (next_ < times_s_.size() && times_s_[next_] <= sim.time() + tolerance_s_) ++next_, due = true;
+  while (next_ < times_s_.size() && times_s_[next_] <= sim.time() + tolerance_s_)
+    ++next_, due = true;
   if (!due) return;
   const sph::Particles& ps = sim.particles();
   if (!out_dir_.empty()) {
@@ -85,14 +88,16 @@ void SnapshotAnalysis::at_output(const sph::Simulation& sim) {
   }
 }
 
-void SnapshotAnalysis::finish(const sph::Simulation&, nlohmann::json& result, const std::string& out_dir) {
+void SnapshotAnalysis::finish(const sph::Simulation&, nlohmann::json& result,
+                              const std::string& out_dir) {
   if (out_dir_.empty() && !out_dir.empty()) {
     for (const Pending& p : pending_) write(p.t_s, p.particles, p.fields, out_dir);
   }
   pending_.clear();
   nlohmann::json info = {{"requested_t_s", times_s_}, {"written", written_}};
   if (series_) {
-    info["xdmf"] = std::string(kDirectory) + "/" + std::filesystem::path(series_->xdmf_path()).filename().string();
+    info["xdmf"] = std::string(kDirectory) + "/" +
+                   std::filesystem::path(series_->xdmf_path()).filename().string();
   }
   result["diagnostics"]["snapshots"] = info;
 }

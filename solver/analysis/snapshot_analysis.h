@@ -22,7 +22,8 @@ class SnapshotAnalysis : public Analysis {
   SnapshotAnalysis(const scene::Scene& scene, const sph::Simulation& sim, std::string out_dir,
                    const MixingAnalysis* mixing, const FtleAnalysis* ftle);
   void at_output(const sph::Simulation& sim) override;
-  void finish(const sph::Simulation& sim, nlohmann::json& result, const std::string& out_dir) override;
+  void finish(const sph::Simulation& sim, nlohmann::json& result,
+              const std::string& out_dir) override;
 
   static constexpr const char* kDirectory = "snapshots";
   static constexpr const char* kSeries = "particles";

@@ -18,7 +18,8 @@ TEST(Determinism, MixingAndFtleDoNotDependOnThreads) {
   std::vector<std::uint8_t> member(n);
   std::vector<double> dx(n), dy(n), dz(n);
   for (std::size_t i = 0; i < n; ++i) {
-    member[i] = static_cast<std::uint8_t>(test_lattice::coin(rng, 0.4) | (test_lattice::coin(rng, 0.2) << 1));
+    member[i] = static_cast<std::uint8_t>(test_lattice::coin(rng, 0.4) |
+                                          (test_lattice::coin(rng, 0.2) << 1));
     const double x = l.particles.x[i], y = l.particles.y[i];
     dx[i] = 0.3 * std::sin(300 * y) * dp, dy[i] = 0.2 * std::cos(200 * x) * dp, dz[i] = 0;
   }

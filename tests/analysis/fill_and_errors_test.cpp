@@ -59,7 +59,8 @@ TEST(ErrorIndicators, FluidBehindAWallCountsAsInsideTheSolid) {
   const double m = 1000 * kDp * kDp * kDp;
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < 4; ++j)
-      for (int i = 0; i < n; ++i) ps.add_fluid((i + 0.5) * kDp, (j + 0.5) * kDp, (k + 0.5) * kDp, m, 1000);
+      for (int i = 0; i < n; ++i)
+        ps.add_fluid((i + 0.5) * kDp, (j + 0.5) * kDp, (k + 0.5) * kDp, m, 1000);
   for (int k = 0; k < n; ++k)
     for (int i = 0; i < n; ++i) {
       ps.add_wall((i + 0.5) * kDp, 0, (k + 0.5) * kDp, 0, 1, 0, m, 1000, 0);
@@ -72,8 +73,8 @@ TEST(ErrorIndicators, FluidBehindAWallCountsAsInsideTheSolid) {
   d.periodic = {true, false, true};
   EXPECT_EQ(analysis::count_fluid_in_solids(ps, d, kDp).inside, 0u);
 
-  ps.y[0] = 0.05 * kDp;   // close to the wall but on its fluid side
-  ps.y[1] = -0.3 * kDp;   // behind the wall
+  ps.y[0] = 0.05 * kDp;  // close to the wall but on its fluid side
+  ps.y[1] = -0.3 * kDp;  // behind the wall
   ps.x[2] = 3.1 * kDp, ps.y[2] = -0.4 * kDp, ps.z[2] = 2.4 * kDp;  // behind it, between particles
   ps.y[3] = -5 * kDp;     // far out of the box of the walls
   ps.y[4] = -0.15 * kDp;  // behind, but within the tolerance that clears wall corners

@@ -1,11 +1,12 @@
 // FTLE (eqs. 9-14) on prescribed motions of a particle lattice.
+#include "solver/analysis/ftle.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
 #include "solver/analysis/displacement_tracker.h"
-#include "solver/analysis/ftle.h"
 #include "tests/analysis/lattice.h"
 
 using namespace twinmix;
@@ -43,9 +44,12 @@ TEST(Ftle, PureStrainGivesTheStrainRate) {
   // x' = e x, y' = -e y: X = (x e^{eT}, y e^{-eT}, z), sigma = e (both variants).
   const test_lattice::Lattice l = test_lattice::cube(10, kDp, {false, false, false}, 0.2);
   const double rate = 0.5, T = 2;
-  const auto f = ftle_of(l, [&](const Eigen::Vector3d& x) {
-    return Eigen::Vector3d(x.x() * std::exp(rate * T), x.y() * std::exp(-rate * T), x.z());
-  }, T);
+  const auto f = ftle_of(
+      l,
+      [&](const Eigen::Vector3d& x) {
+        return Eigen::Vector3d(x.x() * std::exp(rate * T), x.y() * std::exp(-rate * T), x.z());
+      },
+      T);
   expect_all_near(f.sigma, rate, kRelTolerance * rate);
   expect_all_near(f.sigma_eq11, rate, kRelTolerance * rate);
 }
@@ -56,9 +60,12 @@ TEST(Ftle, SimpleShearGivesTheSingularValueAcrossPeriodicBoundaries) {
   // all 1, so eq. (11) gives 0 however strong the shear.
   const test_lattice::Lattice l = test_lattice::cube(10, kDp, {true, false, true});
   const double shear = 2, T = 1.5;
-  const auto f = ftle_of(l, [&](const Eigen::Vector3d& x) {
-    return Eigen::Vector3d(x.x() + shear * T * x.y(), x.y(), x.z());  // up to 30 dp: many boxes
-  }, T);
+  const auto f = ftle_of(
+      l,
+      [&](const Eigen::Vector3d& x) {
+        return Eigen::Vector3d(x.x() + shear * T * x.y(), x.y(), x.z());  // up to 30 dp: many boxes
+      },
+      T);
   const double expected = std::asinh(shear * T / 2) / T;
   expect_all_near(f.sigma, expected, kRelTolerance * expected);
   expect_all_near(f.sigma_eq11, 0, 1e-9);
@@ -70,7 +77,8 @@ TEST(Ftle, RigidRotationGivesZero) {
   const Eigen::Matrix3d R =
       Eigen::AngleAxisd(omega * T, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d centre(5 * kDp, 5 * kDp, 5 * kDp);
-  const auto f = ftle_of(l, [&](const Eigen::Vector3d& x) { return centre + R * (x - centre); }, T);
+  const auto f = ftle_of(
+      l, [&](const Eigen::Vector3d& x) { return centre + R * (x - centre); }, T);
   expect_all_near(f.sigma, 0, kRelTolerance * omega);
   expect_all_near(f.sigma_eq11, 0, kRelTolerance * omega);
 }
@@ -98,7 +106,8 @@ TEST(DisplacementTracker, UnwrapsShearFlowThroughManyPeriodicCrossings) {
   tracker.reset(ps);
   const int outputs = 4;
   for (int k = 1; k <= outputs; ++k) {
-    for (std::size_t i = 0; i < n; ++i) ps.x[i] = l.domain.wrap_position(0, x0[i] + ps.vx[i] * k * dt);
+    for (std::size_t i = 0; i < n; ++i)
+      ps.x[i] = l.domain.wrap_position(0, x0[i] + ps.vx[i] * k * dt);
     tracker.advance(ps, l.domain, dt);
   }
   const double T = outputs * dt;
@@ -108,7 +117,8 @@ TEST(DisplacementTracker, UnwrapsShearFlowThroughManyPeriodicCrossings) {
   }
   sph::Particles start;
   start.x = tracker.start_x(), start.y = tracker.start_y(), start.z = tracker.start_z();
-  const auto f = analysis::ftle_field(start, l.domain, tracker.dx(), tracker.dy(), tracker.dz(), T, kRadius);
+  const auto f =
+      analysis::ftle_field(start, l.domain, tracker.dx(), tracker.dy(), tracker.dz(), T, kRadius);
   const double expected = std::asinh(shear * T / 2) / T;
   expect_all_near(f.sigma, expected, kRelTolerance * expected);
 }

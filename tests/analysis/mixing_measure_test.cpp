@@ -1,11 +1,12 @@
 // The mixing measure of eq. (8), read with unit colour-ratio vectors (docs/paper-notes.md).
+#include "solver/analysis/mixing_measure.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "solver/analysis/mixing_measure.h"
 #include "tests/analysis/lattice.h"
 
 using namespace twinmix;
@@ -151,7 +152,8 @@ TEST(MixingMeasure, UnchangedUnderTranslationWrapAndReordering) {
   ColourField g = f;
   std::vector<std::uint32_t> new_index(perm.size());
   for (std::size_t k = 0; k < perm.size(); ++k) {
-    shuffled.x[k] = moved.x[perm[k]], shuffled.y[k] = moved.y[perm[k]], shuffled.z[k] = moved.z[perm[k]];
+    shuffled.x[k] = moved.x[perm[k]], shuffled.y[k] = moved.y[perm[k]],
+    shuffled.z[k] = moved.z[perm[k]];
     g.colour[k] = f.colour[perm[k]];
     new_index[perm[k]] = static_cast<std::uint32_t>(k);
   }
@@ -165,7 +167,8 @@ TEST(MixingMeasure, ThreeColours) {
   const std::size_t n = l.particles.size();
   // Three slabs along x (12 dp each): unmixed.
   ColourField slabs{std::vector<std::uint16_t>(n), 3};
-  for (std::size_t i = 0; i < n; ++i) slabs.colour[i] = static_cast<std::uint16_t>(l.particles.x[i] / (12 * kDp));
+  for (std::size_t i = 0; i < n; ++i)
+    slabs.colour[i] = static_cast<std::uint16_t>(l.particles.x[i] / (12 * kDp));
   const std::vector<double> s_g = analysis::global_unit_ratio(slabs);
   EXPECT_NEAR(analysis::mixing_minimum(s_g), 1 / std::sqrt(3.0), 1e-15);
   EXPECT_NEAR(analysis::mixing_value({5, 0, 0}, s_g, analysis::mixing_minimum(s_g)), 0, 1e-15);
@@ -184,7 +187,8 @@ TEST(MixingMeasure, ThreeColours) {
     c = u < 0.5 ? 0 : (u < 0.8 ? 1 : 2);
   }
   for (int c = 0; c < 3; ++c) {
-    const double mean = analysis::mean_mixing(l.particles, l.domain, random, with_colour(random, c), kL);
+    const double mean =
+        analysis::mean_mixing(l.particles, l.domain, random, with_colour(random, c), kL);
     EXPECT_NEAR(mean, 1, 0.02) << "colour " << c;
   }
 }

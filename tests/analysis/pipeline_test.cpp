@@ -42,11 +42,13 @@ std::string read_text(const std::string& path) {
 }
 
 // Drives the analyses like solver/run/run.cpp: at t = 0, at every output, then finish.
-json run(const scene::Scene& sc, const std::string& out_dir, std::vector<double>& x0_by_id) {
+// construct_with_dir false: make_analyses gets no out_dir (snapshots wait in memory for finish).
+json run(const scene::Scene& sc, const std::string& out_dir, std::vector<double>& x0_by_id,
+         bool construct_with_dir = true) {
   sph::Setup setup = flow_box();
   x0_by_id = setup.particles.x;  // identity = index at creation
   sph::Simulation sim(sc, std::move(setup));
-  auto analyses = analysis::make_analyses(sc, sim, out_dir);
+  auto analyses = analysis::make_analyses(sc, sim, construct_with_dir ? out_dir : std::string());
   for (auto& a : analyses) a->at_output(sim);
   for (int k = 1; k * sc.time.output_every_s <= sc.time.end_s + 1e-12; ++k) {
     const double t = k * sc.time.output_every_s;
@@ -116,9 +118,9 @@ TEST(Pipeline, ShortRunWritesCurvesDiagnosticsSectionsAndSnapshots) {
   ASSERT_EQ(snaps.at("written").size(), 2u);
   EXPECT_NEAR(snaps["written"][1].at("t_s").get<double>(), 0.03, 1e-12);
   const std::string xdmf = read_text(out + "/" + snaps.at("xdmf").get<std::string>());
-  for (const char* needle : {"CollectionType=\"Temporal\"", "particles_00000.h5:/position",
-                             "particles_00001.h5:/volume_one", "/ftle<", "/mixing_volume_two<",
-                             "Time Value=\"0.03\""}) {
+  for (const char* needle :
+       {"CollectionType=\"Temporal\"", "particles_00000.h5:/position",
+        "particles_00001.h5:/volume_one", "/ftle<", "/mixing_volume_two<", "Time Value=\"0.03\""}) {
     EXPECT_NE(xdmf.find(needle), std::string::npos) << needle;
   }
   const std::string h5 = out + "/" + snaps["written"][1].at("file").get<std::string>();
@@ -136,4 +138,19 @@ TEST(Pipeline, ShortRunWritesCurvesDiagnosticsSectionsAndSnapshots) {
     finite_ftle += std::isfinite(ftle[i]);
   }
   EXPECT_EQ(finite_ftle, id.size());  // a full periodic box: every fit succeeds
+}
+
+TEST(Pipeline, SnapshotsWaitForFinishWithoutAnOutputDirectory) {
+  const std::string out = ::testing::TempDir() + "twinmix_analysis_pipeline_late";
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  std::vector<double> x0_by_id;
+  const json result = run(scene_with({{"snapshot_times_s", {0.0, 0.02}}}), out, x0_by_id, false);
+  const json& written = result.at("diagnostics").at("snapshots").at("written");
+  ASSERT_EQ(written.size(), 2u);
+  std::size_t rows = 0, cols = 0;
+  const std::string h5 = out + "/" + written[1].at("file").get<std::string>();
+  EXPECT_EQ(io::read_dataset(h5, "volume_two", rows, cols).size(), std::size_t(kN * kN * kN));
+  const std::string xdmf = read_text(out + "/snapshots/particles.xdmf");
+  EXPECT_NE(xdmf.find("Time Value=\"0.02\""), std::string::npos);
 }

@@ -30,7 +30,8 @@ TEST(PlaneSampling, ReproducesConstantAndLinearFieldsInsideTheFluid) {
   g.z_m = 0.3 * kDp;  // near the periodic boundary in z: images must contribute
   g.x0_m = -5 * kDp, g.y0_m = -5 * kDp, g.spacing_m = 0.7 * kDp;
   g.nx = g.ny = int((n + 10) * kDp / g.spacing_m);
-  const analysis::PlaneSample s = analysis::sample_plane(g, l.particles, l.domain, kernel, {&one, &linear});
+  const analysis::PlaneSample s =
+      analysis::sample_plane(g, l.particles, l.domain, kernel, {&one, &linear});
 
   int inside = 0, outside = 0;
   for (int j = 0; j < g.ny; ++j) {
@@ -76,7 +77,8 @@ TEST(SectionPicture, SvgHasCellsArrowsColourBarAndUnits) {
   // The lowest of the 64 colour levels: in the colour bar and in the cells of values near 0.
   const std::string lowest = analysis::scale_colour(analysis::ColourScale::Sequential, 0.5 / 64);
   std::size_t uses = 0;
-  for (std::size_t at = svg.find(lowest); at != std::string::npos; at = svg.find(lowest, at + 1)) ++uses;
+  for (std::size_t at = svg.find(lowest); at != std::string::npos; at = svg.find(lowest, at + 1))
+    ++uses;
   EXPECT_GE(uses, 2u);
   EXPECT_EQ(analysis::scale_colour(analysis::ColourScale::Sequential, 0), "#440154");
   EXPECT_EQ(analysis::scale_colour(analysis::ColourScale::Diverging, 0.5), "#f7f7f7");
