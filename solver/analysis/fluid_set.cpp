@@ -1,6 +1,5 @@
 #include "solver/analysis/fluid_set.h"
 
-#include <cmath>
 #include <stdexcept>
 
 namespace twinmix::analysis {
@@ -30,17 +29,6 @@ std::vector<std::uint32_t> fluid_slots(const sph::Particles& ps) {
     slot[i] = id;
   }
   return slot;
-}
-
-bool fluid_is_finite(const sph::Particles& ps) {
-  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-    if (!std::isfinite(ps.x[i]) || !std::isfinite(ps.y[i]) || !std::isfinite(ps.z[i]) ||
-        !std::isfinite(ps.vx[i]) || !std::isfinite(ps.vy[i]) || !std::isfinite(ps.vz[i]) ||
-        !std::isfinite(ps.rho[i])) {
-      return false;
-    }
-  }
-  return true;
 }
 
 }  // namespace twinmix::analysis

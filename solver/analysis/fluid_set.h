@@ -17,7 +17,4 @@ sph::Particles fluid_positions(const sph::Particles& ps);
 // std::logic_error unless the fluid identities are exactly 0 .. n_fluid - 1 (as created).
 std::vector<std::uint32_t> fluid_slots(const sph::Particles& ps);
 
-// True if every fluid position, velocity and density is finite.
-bool fluid_is_finite(const sph::Particles& ps);
-
 }  // namespace twinmix::analysis

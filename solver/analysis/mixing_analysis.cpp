@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "solver/analysis/error_indicators.h"
 #include "solver/analysis/fluid_set.h"
 #include "solver/analysis/mixing_measure.h"
 
@@ -23,6 +24,11 @@ MixingAnalysis::MixingAnalysis(const scene::Scene& scene, const sph::Simulation&
       volumes_(mark_tracked_volumes(sim.particles())) {}
 
 void MixingAnalysis::at_output(const sph::Simulation& sim) {
+  if (count_non_finite(sim.particles()) > 0) {  // the neighbour grid needs finite positions
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    t_s_.push_back(sim.time()), mean_one_.push_back(kNaN), mean_two_.push_back(kNaN);
+    return;
+  }
   const sph::Particles fluid = fluid_positions(sim.particles());
   const std::vector<std::uint32_t> slot = fluid_slots(sim.particles());
   sph::NeighbourGrid grid;
