@@ -8,6 +8,7 @@
 // Joins are continuous, except that a disc following a disc is turned by one stagger.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,12 @@
 namespace twinmix::geometry {
 
 enum class ElementKind { Screw, Kneading };
+
+// The paper gives its lengths to 0.01 mm (66.67 mm for 200/3 mm): a screw section rounded so
+// turns by up to 0.036 deg too much or too little. A step in phase below 0.1 deg moves the tips by
+// R_t x 0.1 deg = 0.04 mm, a twentieth of the paper's dp: such a seam counts as none (periodic),
+// and such a step between pieces as a continuous join.
+constexpr double kPhaseStepTolerance_rad = 0.1 * M_PI / 180;
 
 // One section with every default taken from the scene, SI units.
 struct SectionSpec {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace twinmix::geometry {
@@ -12,8 +14,9 @@ std::string BooyProfile::invalid_reason(double tip_radius_m, double root_radius_
   if (!(root_radius_m < tip_radius_m)) return "the root radius must be smaller than the tip radius";
   // alpha > 0  <=>  psi < pi/4  <=>  C0 / (2 R_t) > cos(pi/4)  <=>  R_s > (sqrt 2 - 1) R_t
   if (!(root_radius_m > (std::sqrt(2.0) - 1) * tip_radius_m)) {
-    return "a two-lobed self-wiping profile needs R_s > (sqrt(2) - 1) R_t (= " +
-           std::to_string((std::sqrt(2.0) - 1) * tip_radius_m * 1e3) +
+    std::ostringstream limit;
+    limit << std::setprecision(4) << (std::sqrt(2.0) - 1) * tip_radius_m * 1e3;
+    return "a two-lobed self-wiping profile needs R_s > (sqrt(2) - 1) R_t (= " + limit.str() +
            " mm here); below it the tip angle alpha = pi/2 - 2 psi is not positive";
   }
   return "";

@@ -13,10 +13,6 @@ namespace {
 
 constexpr double kMm = 1e-3;
 constexpr double kDeg = M_PI / 180;
-// The paper gives its lengths to 0.01 mm (66.67 mm for 200/3 mm): a screw section rounded so
-// turns by up to 0.036 deg too much or too little. A seam below 0.1 deg moves the tips by
-// R_t x 0.1 deg = 0.04 mm, a twentieth of the paper's dp: such a geometry counts as periodic.
-constexpr double kPeriodicTolerance_rad = 0.1 * kDeg;
 // A kneading section must hold a whole number of discs to within 1 % of a disc (the paper's
 // 137.53 mm block is 11.0024 discs of 12.5 mm); the discs are then stretched to fill it.
 constexpr double kWholeDiscTolerance = 0.01;
@@ -37,12 +33,17 @@ std::string deg(double radians) {
 }
 
 bool periodic(double phase_change_rad) {
-  return std::abs(reduce_half_turn(phase_change_rad)) <= kPeriodicTolerance_rad;
+  return std::abs(reduce_half_turn(phase_change_rad)) <= kPhaseStepTolerance_rad;
 }
 
-std::string both(double below_m, double above_m) {
+std::string both(double below_m, double above_m, const std::string& joint = " and ") {
   if (below_m <= 0) return mm(above_m);
-  return mm(below_m) + " and " + mm(above_m);
+  return mm(below_m) + joint + mm(above_m);
+}
+
+std::string nearest_lengths(double below_m, double above_m) {
+  return below_m > 0 ? "the nearest periodic lengths are " + both(below_m, above_m)
+                     : "the nearest periodic length is " + mm(above_m);
 }
 
 std::string section_name(const SectionSpec& s) {
@@ -78,7 +79,7 @@ void check_whole_discs(const std::vector<SectionSpec>& sections, std::vector<sce
     errors.push_back({path, mm(s.length_m) + " is not a whole number of " + mm(s.disc_width_m) +
                                 " discs (" + n.str() + "); use " +
                                 both(std::floor(discs) * s.disc_width_m,
-                                     std::ceil(discs) * s.disc_width_m)});
+                                     std::ceil(discs) * s.disc_width_m, " or ")});
   }
 }
 
@@ -89,8 +90,8 @@ scene::Error screw_seam(const SectionSpec& s, double change_rad) {
   return {"geometry.length_mm",
           "a screw of lead " + mm(s.lead_m) + " turns by " + deg(std::abs(change_rad)) + " over " +
               mm(L) + ", not a multiple of 180 deg, so the impeller does not repeat across the "
-              "periodic boundary; the nearest periodic lengths are " +
-              both(std::floor(L / unit) * unit, std::ceil(L / unit) * unit) +
+              "periodic boundary; " +
+              nearest_lengths(std::floor(L / unit) * unit, std::ceil(L / unit) * unit) +
               " (multiples of half the lead); or set geometry.accept_seam"};
 }
 
@@ -106,8 +107,7 @@ scene::Error kneading_seam(const SectionSpec& s, double change_rad) {
   if (period > 0) {
     const double unit = period * (s.length_m / n);
     const int below = (n / period) * period, above = (n / period + 1) * period;
-    nearest = "the nearest periodic lengths are " +
-              both(below * s.length_m / n, above * s.length_m / n) + " (multiples of " +
+    nearest = nearest_lengths(below * s.length_m / n, above * s.length_m / n) + " (multiples of " +
               std::to_string(period) + " discs, " + mm(unit) + ")";
   }
   std::ostringstream beta;

@@ -24,8 +24,6 @@ constexpr double kLayerTolerance_dp = 0.02;
 constexpr double kCurveVertexSpacing_dp = 0.01;
 // Rays that trace a layer's cross-section inside an impeller: 0.08 mm apart at the paper's tips.
 constexpr int kLevelCurveRays = 2048;
-// Phase steps below this are seams closed to rounding, not faces.
-constexpr double kStepTolerance_rad = 1e-9;
 
 // The cross-section curves of each layer of the impellers, shared by the pieces of equal twist.
 class LayerCurves {
@@ -76,6 +74,37 @@ std::vector<WallPoint> barrel_layer(const ExtruderGeometry& g, double depth, dou
   return sample_sweep(curve, Sweep{Vec2::Zero(), 0, g.length_m(), 0, 0}, dp, false);
 }
 
+// A particle on a join where the surface has an edge belongs to two surfaces; its normal is the
+// bisector of theirs. On the rim of a staggered face the second surface is the face: at the top
+// end of a piece its own top (+z) where the next piece does not cover the point, else the next
+// piece's bottom (-z), and the other way round at the bottom end. Where a screw meets a disc the
+// second surface is the neighbour's side, whose normal (nu, k' t.c) differs only in the twist k'.
+void tilt_edge_normals(const Impeller& imp, const AxialPiece& piece, const AxialPiece& before,
+                       const AxialPiece& after, bool step_at_start, bool step_at_end,
+                       std::vector<WallPoint>& rows) {
+  const double offset = imp.phase_offset_rad();
+  const double tolerance = 1e-9 * (piece.z1_m - piece.z0_m);
+  for (WallPoint& w : rows) {
+    const bool at_start = std::abs(w.position.z() - piece.z0_m) < tolerance;
+    const bool at_end = std::abs(w.position.z() - piece.z1_m) < tolerance;
+    if (!at_start && !at_end) continue;
+    const AxialPiece& other = at_end ? after : before;
+    const double other_phase = (at_end ? other.phase0_rad : other.end_phase()) + offset;
+    const Vec2 q = Vec2(w.position.x(), w.position.y()) - imp.axis();
+    if (at_end ? step_at_end : step_at_start) {
+      const bool covered = imp.profile().contains(rotate(q, -other_phase));
+      const double face_z = (at_end ? 1.0 : -1.0) * (covered ? -1.0 : 1.0);
+      w.normal = (w.normal + Eigen::Vector3d(0, 0, face_z)).normalized();
+      continue;
+    }
+    if (other.twist_rad_m == piece.twist_rad_m) continue;
+    const Vec2 nu = Vec2(w.normal.x(), w.normal.y()).normalized();
+    const Vec2 tangent(-nu.y(), nu.x());  // of the counter-clockwise curve, in the plane
+    const Eigen::Vector3d neighbour(nu.x(), nu.y(), other.twist_rad_m * tangent.dot(q));
+    w.normal = (w.normal + neighbour.normalized()).normalized();
+  }
+}
+
 // One layer of an impeller: rows along each piece's sweep, then the faces between staggered
 // pieces (whose rims the rows of both pieces carry), kept where they lie at the layer's depth and
 // thinned to kMinWallSpacing_dp in that order.
@@ -85,7 +114,7 @@ std::vector<WallPoint> impeller_layer(const Impeller& imp, LayerCurves& curves, 
   const auto& pieces = layout.pieces();
   const double L = layout.length_m(), offset = imp.phase_offset_rad();
   const auto step_before = [&](std::size_t k) {
-    return std::abs(layout.step_before_piece_rad(k % pieces.size())) > kStepTolerance_rad;
+    return std::abs(layout.step_before_piece_rad(k % pieces.size())) > kPhaseStepTolerance_rad;
   };
   // Rows end on a join where the sweep changes (a step, or a screw meeting a disc): the rows of
   // both pieces then meet along the join's curve instead of being cut off obliquely.
@@ -100,7 +129,9 @@ std::vector<WallPoint> impeller_layer(const Impeller& imp, LayerCurves& curves, 
     Sweep sweep{imp.axis(), piece.z0_m, piece.z1_m, piece.phase0_rad + offset, piece.twist_rad_m};
     sweep.edge_at_start = edge_before(k);
     sweep.edge_at_end = edge_before(k + 1);
-    const auto rows = sample_sweep(curves.get(piece.twist_rad_m, depth), sweep, dp, true);
+    auto rows = sample_sweep(curves.get(piece.twist_rad_m, depth), sweep, dp, true);
+    tilt_edge_normals(imp, piece, pieces[(k + pieces.size() - 1) % pieces.size()],
+                      pieces[(k + 1) % pieces.size()], step_before(k), step_before(k + 1), rows);
     candidates.insert(candidates.end(), rows.begin(), rows.end());
   }
   for (std::size_t k = 0; k < pieces.size(); ++k) {
@@ -159,7 +190,7 @@ void add_warnings(const scene::Scene& scene, const ExtruderGeometry& g, sph::Set
                              "): no fluid particle fits between the tips and the barrel");
   }
   const double seam = g.layout().seam_mismatch_rad();
-  if (std::abs(seam) > kStepTolerance_rad && scene.geometry.accept_seam) {
+  if (std::abs(seam) > kPhaseStepTolerance_rad && scene.geometry.accept_seam) {
     setup.warnings.push_back("geometry.accept_seam: the impellers step by " +
                              std::to_string(seam * 180 / M_PI) + " deg across the periodic boundary");
   }
@@ -176,6 +207,7 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
   const bool partial = scene.fluid.fill_fraction < 1;
 
   ExtruderParticles out;
+  out.dp_m = dp;
   sph::Setup& s = out.setup;
   s.domain.lo = {0, 0, 0};
   s.domain.hi = {0, 0, L};
@@ -230,7 +262,8 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
     for (const WallPoint& w : layer.points) {
       s.particles.add_wall(w.position.x(), w.position.y(), w.position.z(), w.normal.x(),
                            w.normal.y(), w.normal.z(), wall_mass, rho0,
-                           static_cast<std::uint16_t>(layer.body));
+                           static_cast<std::uint16_t>(layer.body),
+                           out.wall_layer_depth_m[layer.layer]);
       out.wall_layer.push_back(layer.layer);
     }
   }

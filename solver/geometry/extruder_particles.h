@@ -2,6 +2,7 @@
 // beyond sph::Setup: the layer of each wall particle and the fill actually achieved.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "solver/geometry/extruder_geometry.h"
@@ -16,6 +17,7 @@ constexpr double kGravityWaveSpeed_m_s = 0.5;
 
 struct ExtruderParticles {
   sph::Setup setup;
+  double dp_m = 0;                // the particle spacing
   std::vector<int> wall_layer;  // per wall particle (index i - n_fluid): 0 is nearest the fluid
   std::vector<double> wall_layer_depth_m;  // depth of each layer below the wall surface
   double fill_level_m;                  // y of the free surface; +infinity for a full fill
@@ -25,5 +27,8 @@ struct ExtruderParticles {
 
 // Builds the particles of a scene that passed check_extruder (build_extruder keeps the setup).
 ExtruderParticles build_extruder_particles(const scene::Scene& scene);
+
+// geometry_report for particles already built from the scene.
+nlohmann::json geometry_report(const scene::Scene& scene, const ExtruderParticles& particles);
 
 }  // namespace twinmix::geometry

@@ -115,8 +115,28 @@ void expect_impeller_covered(const scene::Scene& s, const ExtruderParticles& ep,
   EXPECT_LT(worst, dp) << "impeller " << index;
 }
 
+// The normal of every first-layer wall particle points into the fluid: along it the distance to
+// the wall grows at least half as fast as along the wall's own normal (within 60 deg of it, with
+// room for the bisectors on edges).
+void expect_normals_into_fluid(const scene::Scene& s, const ExtruderParticles& ep) {
+  const ExtruderGeometry g(s);
+  const double dp = s.resolution.dp_mm * kMm;
+  const sph::Particles& ps = ep.setup.particles;
+  const double depth = ep.wall_layer_depth_m[0], step = depth + 0.1 * dp;
+  for (std::size_t w = 0; w < ps.n_wall(); ++w) {
+    if (ep.wall_layer[w] != 0) continue;
+    const Eigen::Vector3d n(ps.nx0[w], ps.ny0[w], ps.nz0[w]);
+    ASSERT_NEAR(n.norm(), 1, 1e-12);
+    const Eigen::Vector3d p = rest_position(ps, w);
+    const double before = g.body_signed_distance(ps.body[w], p, 0);
+    ASSERT_GT(g.body_signed_distance(ps.body[w], p + step * n, 0) - before, 0.5 * step)
+        << "wall particle " << w << " of body " << ps.body[w] << " at " << p.transpose() << " normal " << n.transpose();
+  }
+}
+
 void expect_sound(const scene::Scene& s) {
   const ExtruderParticles ep = build_extruder_particles(s);
+  expect_normals_into_fluid(s, ep);
   expect_fluid_clear(s, ep);
   expect_fluid_clear_of_wall_particles(s, ep);
   expect_wall_spacing(s, ep);
