@@ -7,6 +7,7 @@
 // order whatever the number of threads: results are bit-for-bit reproducible.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -15,6 +16,28 @@
 #include "solver/sph/particles.h"
 
 namespace twinmix::sph {
+
+// The neighbours of one particle, split into fluid and wall particles, in structure-of-arrays form
+// so that the pair terms run as tight loops. One list per thread, reused from particle to particle;
+// its arrays only grow.
+struct NeighbourList {
+  struct Part {
+    std::vector<std::uint32_t> j;
+    std::vector<double> dx, dy, dz, r2;  // r_i - r_j (minimum image) and its squared length
+    std::size_t n = 0;
+    std::size_t size() const { return n; }
+    void push(std::uint32_t index, double x, double y, double z, double rr) {
+      if (n == j.size()) grow();
+      j[n] = index, dx[n] = x, dy[n] = y, dz[n] = z, r2[n] = rr;
+      ++n;
+    }
+    void grow() {
+      const std::size_t c = std::max<std::size_t>(64, 2 * j.size());
+      j.resize(c), dx.resize(c), dy.resize(c), dz.resize(c), r2.resize(c);
+    }
+  };
+  Part fluid, wall;
+};
 
 class NeighbourGrid {
  public:
@@ -51,6 +74,54 @@ class NeighbourGrid {
             const double r2 = dx * dx + dy * dy + dz * dz;
             if (r2 < radius2_ && order_[k] != i) f(std::size_t(order_[k]), dx, dy, dz, r2);
           }
+        }
+      }
+    }
+  }
+
+  // Fills `out` with the neighbours of particle i, in the order for_each_neighbour visits them.
+  // Branch-free compaction: every candidate is written, and the counts advance only on a hit, so
+  // the 27 % hit rate of the stencil costs no branch mispredictions.
+  void gather(const Particles& ps, std::size_t i, NeighbourList& out) const {
+    NeighbourList::Part& fl = out.fluid;
+    NeighbourList::Part& wl = out.wall;
+    fl.n = 0, wl.n = 0;
+    const std::uint32_t self = static_cast<std::uint32_t>(i);
+    const std::uint32_t n_fluid = static_cast<std::uint32_t>(ps.n_fluid);
+    const double xi = ps.x[i], yi = ps.y[i], zi = ps.z[i];
+    const std::int32_t c = cell_of_[i];
+    const std::int32_t cx = c % n_[0], cy = (c / n_[0]) % n_[1], cz = c / (n_[0] * n_[1]);
+    for (int oz = -kReach; oz <= kReach; ++oz) {
+      double shift_z;
+      const std::int32_t kz = neighbour_index(2, cz + oz, shift_z);
+      if (kz < 0) continue;
+      for (int oy = -kReach; oy <= kReach; ++oy) {
+        double shift_y;
+        const std::int32_t ky = neighbour_index(1, cy + oy, shift_y);
+        if (ky < 0) continue;
+        const std::int32_t row = n_[0] * (ky + n_[1] * kz);
+        Segment seg[2];
+        const int segments = row_segments(cx, seg);
+        const double ry = yi + shift_y, rz = zi + shift_z;
+        for (int s = 0; s < segments; ++s) {
+          const double rx = xi + seg[s].shift;
+          const std::int32_t begin = start_[row + seg[s].first], end = start_[row + seg[s].last + 1];
+          const std::size_t span = static_cast<std::size_t>(end - begin);
+          while (fl.n + span > fl.j.size()) fl.grow();
+          while (wl.n + span > wl.j.size()) wl.grow();
+          std::size_t nf = fl.n, nw = wl.n;
+          for (std::int32_t k = begin; k < end; ++k) {
+            const double dx = rx - sx_[k], dy = ry - sy_[k], dz = rz - sz_[k];
+            const double r2 = dx * dx + dy * dy + dz * dz;
+            const std::uint32_t j = order_[k];
+            const bool hit = (r2 < radius2_) & (j != self);
+            const bool is_fluid = j < n_fluid;
+            fl.j[nf] = j, fl.dx[nf] = dx, fl.dy[nf] = dy, fl.dz[nf] = dz, fl.r2[nf] = r2;
+            wl.j[nw] = j, wl.dx[nw] = dx, wl.dy[nw] = dy, wl.dz[nw] = dz, wl.r2[nw] = r2;
+            nf += hit & is_fluid;
+            nw += hit & !is_fluid;
+          }
+          fl.n = nf, wl.n = nw;
         }
       }
     }

@@ -16,7 +16,7 @@ void Particles::add_fluid(double px, double py, double pz, double m, double dens
 }
 
 void Particles::add_wall(double px, double py, double pz, double nxw, double nyw, double nzw,
-                         double m, double density, std::uint16_t body_index) {
+                         double m, double density, std::uint16_t body_index, double depth_m) {
   x.push_back(px), y.push_back(py), z.push_back(pz);
   vx.push_back(0), vy.push_back(0), vz.push_back(0);
   rho.push_back(density), p.push_back(0), mass.push_back(m);
@@ -24,6 +24,7 @@ void Particles::add_wall(double px, double py, double pz, double nxw, double nyw
   x0.push_back(px), y0.push_back(py), z0.push_back(pz);
   nx0.push_back(nxw), ny0.push_back(nyw), nz0.push_back(nzw);
   body.push_back(body_index);
+  depth.push_back(depth_m);
 }
 
 void Particles::finalise() {
@@ -32,6 +33,7 @@ void Particles::finalise() {
   nx = nx0, ny = ny0, nz = nz0;
   wax.assign(nw, 0), way.assign(nw, 0), waz.assign(nw, 0);
   ux.assign(nw, 0), uy.assign(nw, 0), uz.assign(nw, 0);
+  svx.assign(nw, 0), svy.assign(nw, 0), svz.assign(nw, 0);
 }
 
 void Particles::reorder_fluid(const std::vector<std::uint32_t>& old_index) {

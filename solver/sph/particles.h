@@ -27,7 +27,9 @@ struct Particles {
   std::vector<double> nx0, ny0, nz0;   // rest unit normal, pointing into the fluid
   std::vector<double> nx, ny, nz;      // current unit normal
   std::vector<double> wax, way, waz;   // wall acceleration, m/s^2 (Adami pressure extrapolation)
-  std::vector<double> ux, uy, uz;      // velocity extrapolated from the fluid (Adami no-slip)
+  std::vector<double> depth;           // rest distance below the wall surface along the normal, m
+  std::vector<double> svx, svy, svz;   // velocity of the wall surface point above the particle
+  std::vector<double> ux, uy, uz;      // ghost velocity for the viscous term (Adami no-slip)
   std::vector<std::uint16_t> body;     // index of the rigid body the particle belongs to
 
   std::size_t size() const { return x.size(); }
@@ -35,8 +37,9 @@ struct Particles {
   bool is_fluid(std::size_t i) const { return i < n_fluid; }
 
   void add_fluid(double px, double py, double pz, double m, double density);
+  // depth_m: how far below the wall surface the particle sits, along its normal (0 on the surface).
   void add_wall(double px, double py, double pz, double nxw, double nyw, double nzw, double m,
-                double density, std::uint16_t body_index);
+                double density, std::uint16_t body_index, double depth_m = 0);
   // Resizes the per-kind arrays after all particles are added; fluid must be added first.
   void finalise();
   // Puts fluid particle old_index[k] at position k, for every fluid array (walls stay).

@@ -21,14 +21,16 @@ void extrapolate_walls_adami(Particles& ps, const NeighbourGrid& grid, const Con
     if (sum_w <= 0) {  // no fluid near: a neutral wall particle
       ps.p[i] = 0;
       ps.rho[i] = k.rho0_kg_m3;
-      ps.ux[w] = ps.vx[i], ps.uy[w] = ps.vy[i], ps.uz[w] = ps.vz[i];
+      ps.ux[w] = ps.svx[w], ps.uy[w] = ps.svy[w], ps.uz[w] = ps.svz[w];
       continue;
     }
     const Vec3 a_w(ps.wax[w], ps.way[w], ps.waz[w]);
     ps.p[i] = (sum_pw + (g - a_w).dot(sum_rho_r_w)) / sum_w;  // eq. (27)
     ps.rho[i] = k.eos.density(ps.p[i]);                       // eq. (28)
-    const Vec3 u = sum_v_w / sum_w;                            // eq. (22)
-    ps.ux[w] = u.x(), ps.uy[w] = u.y(), ps.uz[w] = u.z();
+    // eq. (22)-(23): ghost velocity 2 v_surface - u_extrapolated, so that the velocity interpolated
+    // across the surface is the surface's own.
+    const Vec3 ghost = 2 * Vec3(ps.svx[w], ps.svy[w], ps.svz[w]) - sum_v_w / sum_w;
+    ps.ux[w] = ghost.x(), ps.uy[w] = ghost.y(), ps.uz[w] = ghost.z();
   }
 }
 

@@ -25,6 +25,10 @@ void move_walls(Particles& ps, const std::vector<RigidMotion>& bodies, const Dom
     ps.vx[i] = v.x(), ps.vy[i] = v.y(), ps.vz[i] = v.z();
     ps.wax[w] = a.x(), ps.way[w] = a.y(), ps.waz[w] = a.z();
     ps.nx[w] = n.x(), ps.ny[w] = n.y(), ps.nz[w] = n.z();
+    // The no-slip ghost velocity mirrors about the velocity of the surface, which for a rotating
+    // body differs from the particle's own rigid velocity by omega x (depth n).
+    const Eigen::Vector3d vs = body.velocity(at + ps.depth[w] * n, t);
+    ps.svx[w] = vs.x(), ps.svy[w] = vs.y(), ps.svz[w] = vs.z();
   }
 }
 

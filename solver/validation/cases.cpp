@@ -97,7 +97,7 @@ json case_scene(const std::string& name, double dp_mm, const std::string& wall_m
 
 std::vector<double> default_ladder(const std::string& name) {
   if (name == "poiseuille" || name == "couette") return {0.1, 0.05, 0.025};
-  return {1.0 / 6, 0.1, 1.0 / 14};
+  return {1.0 / 8, 1.0 / 11, 1.0 / 14};
 }
 
 CaseResult run_case(const std::string& name, double dp_mm, const std::string& wall_model) {

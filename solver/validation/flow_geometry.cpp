@@ -54,7 +54,7 @@ sph::Setup build_channel(const scene::Scene& scene) {
       const double y = wall == 0 ? -offset : H + offset;
       for (int k = 0; k < nx; ++k)
         for (int i = 0; i < nx; ++i)
-          s.particles.add_wall((i + 0.5) * dx, y, (k + 0.5) * dx, 0, normal_y, 0, m, rho0, wall);
+          s.particles.add_wall((i + 0.5) * dx, y, (k + 0.5) * dx, 0, normal_y, 0, m, rho0, wall, offset);
     }
   }
   s.bodies.resize(2);
@@ -81,7 +81,7 @@ sph::Setup build_annulus(const scene::Scene& scene) {
   s.domain.hi = {0, 0, L};
   s.domain.periodic = {false, false, true};
   // One ring of particles at radius r; odd rings are turned by half a spacing.
-  auto ring = [&](double r, int index, bool fluid, double normal_sign, int body) {
+  auto ring = [&](double r, int index, bool fluid, double normal_sign, int body, double depth) {
     const int n_theta = std::max(3, static_cast<int>(std::lround(2 * M_PI * r / dp)));
     const double m = rho0 * (2 * M_PI * r / n_theta) * dr * dz;
     for (int k = 0; k < nz; ++k) {
@@ -91,18 +91,18 @@ sph::Setup build_annulus(const scene::Scene& scene) {
         if (fluid) {
           s.particles.add_fluid(r * c, r * sn, z, m, rho0);
         } else {
-          s.particles.add_wall(r * c, r * sn, z, normal_sign * c, normal_sign * sn, 0, m, rho0, body);
+          s.particles.add_wall(r * c, r * sn, z, normal_sign * c, normal_sign * sn, 0, m, rho0, body, depth);
         }
       }
     }
   };
-  for (int k = 0; k < nr; ++k) ring(R1 + (k + 0.5) * dr, k, true, 0, 0);
+  for (int k = 0; k < nr; ++k) ring(R1 + (k + 0.5) * dr, k, true, 0, 0, 0);
   const int layers = wall_layers(scene);
   for (int l = 0; l < layers; ++l) {
     const double offset = single_layer ? 0 : (l + 0.5) * dr;
     if (R1 - offset <= 0.25 * dp) throw std::invalid_argument("geometry.inner_radius_mm: too small for the wall layers");
-    ring(R1 - offset, l + 1, false, 1, 0);
-    ring(R2 + offset, l + 1, false, -1, 1);
+    ring(R1 - offset, l + 1, false, 1, 0, offset);
+    ring(R2 + offset, l + 1, false, -1, 1, offset);
   }
   s.bodies.resize(2);
   s.bodies[0].omega_rad_s = scene.drive.omega_rad_s;
