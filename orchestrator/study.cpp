@@ -58,6 +58,18 @@ std::string study_path_of(const Origins& origins, const std::string& scene_path)
   return scene_path.empty() ? "base" : "base." + scene_path + " (default)";
 }
 
+// run::validate_scene, with a check that throws refusing the point only. Returned without a copy:
+// a Resolution with errors may hold uninitialised scene fields.
+scene::Resolution checked(const json& scene) {
+  try {
+    return run::validate_scene(scene);
+  } catch (const std::exception& e) {
+    scene::Resolution failed{};
+    failed.errors.push_back({"", std::string("the scene could not be checked: ") + e.what()});
+    return failed;
+  }
+}
+
 // Collects per-point problems, merging those that are the same problem at the same place.
 class ErrorList {
  public:
@@ -145,12 +157,7 @@ ExpandedStudy expand_study(const json& spec_json, const std::string& tier) {
       point.parameters[a.scene_path] = a.value;
       names.insert(a.scene_path);
     }
-    scene::Resolution resolution;
-    try {
-      resolution = run::validate_scene(scene);
-    } catch (const std::exception& e) {  // a geometry check that throws refuses the point only
-      resolution.errors.push_back({"", std::string("the scene could not be checked: ") + e.what()});
-    }
+    const scene::Resolution resolution = checked(scene);
     for (const auto& e : resolution.errors) {
       errors.add(study_path_of(origins, e.path), e.path, e.reason, i);
     }
