@@ -68,7 +68,7 @@ json run_scene(const scene::Scene& scene, const Options& options) {
                            {"sound_speed_m_s", sim.constants().c_m_s},
                            {"max_speed_m_s", sim.constants().max_speed_m_s},
                            {"viscosity_xi", sim.constants().viscosity.xi}};
-    auto analyses = analysis::make_analyses(scene, sim);
+    auto analyses = analysis::make_analyses(scene, sim, options.out_dir);
     for (auto& a : analyses) a->at_output(sim);
 
     const double end_s = scene.time.end_s, every_s = scene.time.output_every_s;
