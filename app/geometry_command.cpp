@@ -1,4 +1,5 @@
-// twinmix geometry: the extruder of a scene checked against its closed forms, pictured and exported.
+// twinmix geometry: the extruder of a scene checked against its closed forms, pictured and
+// exported.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -46,7 +47,8 @@ void export_particles(const geometry::ExtruderParticles& ep, const std::string& 
     const std::size_t i = ps.n_fluid + w;
     body.values[i] = ps.body[w];
     layer.values[i] = ep.wall_layer[w];
-    normal.values[3 * i] = ps.nx0[w], normal.values[3 * i + 1] = ps.ny0[w], normal.values[3 * i + 2] = ps.nz0[w];
+    normal.values[3 * i] = ps.nx0[w], normal.values[3 * i + 1] = ps.ny0[w],
+                      normal.values[3 * i + 2] = ps.nz0[w];
   }
   const std::string h5 = series.add(0, ps, {body, layer, normal});
   std::cerr << "wrote " << series.xdmf_path() << " and " << h5 << "\n";
@@ -55,19 +57,22 @@ void export_particles(const geometry::ExtruderParticles& ep, const std::string& 
 void print_summary(const nlohmann::json& r) {
   const auto f = [&](const char* key) { return r[key].get<double>(); };
   std::printf("element               %s\n", r["element"].get<std::string>().c_str());
-  std::printf("tip angle             %.4f deg (flank half-angle psi %.4f deg)\n", f("tip_angle_deg"),
-              f("flank_half_angle_deg"));
+  std::printf("tip angle             %.4f deg (flank half-angle psi %.4f deg)\n",
+              f("tip_angle_deg"), f("flank_half_angle_deg"));
   std::printf("C0, C, g              %.4f mm, %.4f mm, %.4f mm\n", f("wiping_distance_C0_mm"),
               f("centre_distance_C_mm"), f("gap_g_mm"));
-  std::printf("gap over a turn       %.6f .. %.6f mm\n", f("gap_min_over_turn_mm"), f("gap_max_over_turn_mm"));
+  std::printf("gap over a turn       %.6f .. %.6f mm\n", f("gap_min_over_turn_mm"),
+              f("gap_max_over_turn_mm"));
   std::printf("tip-barrel clearance  %.6f mm\n", f("tip_barrel_clearance_mm"));
   std::printf("profile area          %.4f mm^2\n", f("profile_area_mm2"));
-  std::printf("free area, volume     %.4f mm^2, %.1f mm^3\n", f("free_area_mm2"), f("free_volume_mm3"));
-  std::printf("periodic length       %.4f mm (twist %.3f deg, seam %.3f deg)\n", f("periodic_length_mm"),
-              f("twist_deg"), f("seam_deg"));
+  std::printf("free area, volume     %.4f mm^2, %.1f mm^3\n", f("free_area_mm2"),
+              f("free_volume_mm3"));
+  std::printf("periodic length       %.4f mm (twist %.3f deg, seam %.3f deg)\n",
+              f("periodic_length_mm"), f("twist_deg"), f("seam_deg"));
   std::printf("particles             %zu fluid, %zu wall (%s, %zu layers), dp %.4g mm\n",
               r["fluid_particles"].get<std::size_t>(), r["wall_particles"].get<std::size_t>(),
-              r["wall_model"].get<std::string>().c_str(), r["wall_layers"].get<std::size_t>(), f("dp_mm"));
+              r["wall_model"].get<std::string>().c_str(), r["wall_layers"].get<std::size_t>(),
+              f("dp_mm"));
   std::printf("fill fraction         %.4f requested, %.4f achieved\n", f("fill_fraction_requested"),
               f("fill_fraction_achieved"));
   std::printf("wall spacing          min %.4f dp, mean %.4f dp\n", f("wall_spacing_min_dp"),

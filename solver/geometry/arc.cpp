@@ -35,8 +35,8 @@ Vec2 Arc::point(double angle_rad) const {
 double Arc::length() const { return radius * std::abs(sweep_rad); }
 
 bool Arc::covers(double angle_rad) const {
-  const double from_start = sweep_rad >= 0 ? wrap_angle(angle_rad - start_rad)
-                                           : wrap_angle(start_rad - angle_rad);
+  const double from_start =
+      sweep_rad >= 0 ? wrap_angle(angle_rad - start_rad) : wrap_angle(start_rad - angle_rad);
   return from_start <= std::abs(sweep_rad);
 }
 

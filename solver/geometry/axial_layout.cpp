@@ -54,7 +54,8 @@ std::vector<SectionSpec> section_specs(const scene::GeometryParams& g) {
       out.push_back(screw(s.length_mm, s.lead_mm > 0 ? s.lead_mm : g.lead_mm,
                           s.handedness.empty() ? g.handedness : s.handedness, path));
     } else {
-      out.push_back(kneading(s.length_mm, s.stagger_deg != 0 ? s.stagger_deg : g.stagger_deg, path));
+      out.push_back(
+          kneading(s.length_mm, s.stagger_deg != 0 ? s.stagger_deg : g.stagger_deg, path));
     }
   }
   return out;
@@ -66,7 +67,9 @@ int disc_count(const SectionSpec& section) {
 
 AxialLayout::AxialLayout(std::vector<SectionSpec> sections) : sections_(std::move(sections)) {
   if (sections_.empty()) throw std::invalid_argument("an impeller needs at least one section");
-  const auto is_kneading = [&](std::size_t i) { return sections_[i].kind == ElementKind::Kneading; };
+  const auto is_kneading = [&](std::size_t i) {
+    return sections_[i].kind == ElementKind::Kneading;
+  };
   double z = 0, phase = 0;
   for (std::size_t i = 0; i < sections_.size(); ++i) {
     const SectionSpec& s = sections_[i];

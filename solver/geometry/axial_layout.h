@@ -28,11 +28,11 @@ constexpr double kPhaseStepTolerance_rad = 0.1 * M_PI / 180;
 struct SectionSpec {
   ElementKind kind = ElementKind::Screw;
   double length_m = 0;
-  double lead_m = 0;         // screw: axial advance of one full 360 deg turn
-  int handedness = 1;        // screw: +1 right-handed, -1 left-handed
-  double stagger_rad = 0;    // kneading: beta, signed; > 0 right-handed
-  double disc_width_m = 0;   // kneading: nominal width d; the discs fill the section exactly
-  std::string path;          // JSON path of the section: "geometry" or "geometry.sections[i]"
+  double lead_m = 0;        // screw: axial advance of one full 360 deg turn
+  int handedness = 1;       // screw: +1 right-handed, -1 left-handed
+  double stagger_rad = 0;   // kneading: beta, signed; > 0 right-handed
+  double disc_width_m = 0;  // kneading: nominal width d; the discs fill the section exactly
+  std::string path;         // JSON path of the section: "geometry" or "geometry.sections[i]"
 };
 
 struct AxialPiece {

@@ -73,8 +73,8 @@ double BooyProfile::perimeter_m() const {
 double BooyProfile::signed_distance(const Vec2& p) const {
   const Vec2 f(std::abs(p.x()), std::abs(p.y()));
   const double c = cos_half_alpha_, s = sin_half_alpha_;
-  const bool tip_sector = f.y() * c - f.x() * s <= 0;    // angle <= alpha / 2
-  const bool root_sector = f.y() * s - f.x() * c >= 0;   // angle >= pi/2 - alpha / 2
+  const bool tip_sector = f.y() * c - f.x() * s <= 0;   // angle <= alpha / 2
+  const bool root_sector = f.y() * s - f.x() * c >= 0;  // angle >= pi/2 - alpha / 2
   const double r = f.norm();
   const double to_tip = tip_sector ? std::abs(r - tip_radius_m_) : (f - tip_edge_).norm();
   const double to_root = root_sector ? std::abs(r - root_radius_m_) : (f - root_point_).norm();

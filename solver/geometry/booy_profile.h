@@ -29,7 +29,7 @@ class BooyProfile {
   // The eight arcs, counter-clockwise from the start of the tip on +x: tip, flank, root, flank,
   // tip, flank, root, flank. Flanks have radius C0 and are centred at distance R_t from the axis.
   const std::vector<Arc>& arcs() const { return arcs_; }
-  double area_m2() const;       // by Green's theorem over the arcs
+  double area_m2() const;  // by Green's theorem over the arcs
   double perimeter_m() const;
 
   // Exact signed distance from p (body frame) to the profile: negative inside.

@@ -52,16 +52,20 @@ void ClosedCurve::at(double s_m, Vec2& point, Vec2& tangent) const {
   if (s < 0) s += L;
   if (!arcs_.empty()) {
     auto it = std::upper_bound(arc_start_s_.begin(), arc_start_s_.end(), s);
-    const std::size_t k = it == arc_start_s_.begin() ? 0 : static_cast<std::size_t>(it - arc_start_s_.begin() - 1);
+    const std::size_t k =
+        it == arc_start_s_.begin() ? 0 : static_cast<std::size_t>(it - arc_start_s_.begin() - 1);
     const double end = k + 1 < arcs_.size() ? arc_start_s_[k + 1] : L;
     const Arc& a = arcs_[k];
-    const double phi = a.start_rad + a.sweep_rad * std::clamp((s - arc_start_s_[k]) / (end - arc_start_s_[k]), 0.0, 1.0);
+    const double phi =
+        a.start_rad +
+        a.sweep_rad * std::clamp((s - arc_start_s_[k]) / (end - arc_start_s_[k]), 0.0, 1.0);
     point = a.point(phi);
     tangent = (a.sweep_rad >= 0 ? 1.0 : -1.0) * Vec2(-std::sin(phi), std::cos(phi));
     return;
   }
   auto it = std::upper_bound(arc_length_.begin(), arc_length_.end(), s);
-  std::size_t i = it == arc_length_.begin() ? 0 : static_cast<std::size_t>(it - arc_length_.begin() - 1);
+  std::size_t i =
+      it == arc_length_.begin() ? 0 : static_cast<std::size_t>(it - arc_length_.begin() - 1);
   i = std::min(i, points_.size() - 1);
   const Vec2& a = points_[i];
   const Vec2& b = points_[(i + 1) % points_.size()];

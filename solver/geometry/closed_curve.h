@@ -32,8 +32,8 @@ class ClosedCurve {
   void finish();
   std::vector<Vec2> points_;
   std::vector<double> arc_length_;
-  std::vector<Arc> arcs_;             // from_arcs: the exact pieces
-  std::vector<double> arc_start_s_;   // arc length at the start of each arc, on the polyline
+  std::vector<Arc> arcs_;            // from_arcs: the exact pieces
+  std::vector<double> arc_start_s_;  // arc length at the start of each arc, on the polyline
 };
 
 // The curve where a body-frame signed distance (negative inside a star-shaped solid about the

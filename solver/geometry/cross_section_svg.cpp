@@ -78,17 +78,20 @@ std::string cross_section_svg(const ExtruderGeometry& g, double z_m, double angl
     svg << "<text x=\"" << num(x0 + 2) << "\" y=\"" << num(y) << "\" font-size=\"" << num(size)
         << "\" fill=\"" << kInkColour << "\">" << line << "</text>\n";
   };
-  text(5.5, 3.1, "z = " + fig(z / kMm) + " mm: " + element + " (section " +
-                     std::to_string(piece.section + 1) + "), turned " + fig(angle_rad / kDeg) +
-                     " deg (t = " + fig(t_equivalent) + " s)");
-  text(10, 2.5, "R_t " + fig(g.profile().tip_radius_m() / kMm) + ", R_s " +
-                    fig(g.profile().root_radius_m() / kMm) + ", R_b " + fig(Rb) + ", C " +
-                    fig(2 * half_c) + ", g " + fig(g.gap_m() / kMm) + " mm; tip angle " +
-                    fig(g.profile().tip_angle_rad() / kDeg) + " deg");
+  text(5.5, 3.1,
+       "z = " + fig(z / kMm) + " mm: " + element + " (section " +
+           std::to_string(piece.section + 1) + "), turned " + fig(angle_rad / kDeg) +
+           " deg (t = " + fig(t_equivalent) + " s)");
+  text(10, 2.5,
+       "R_t " + fig(g.profile().tip_radius_m() / kMm) + ", R_s " +
+           fig(g.profile().root_radius_m() / kMm) + ", R_b " + fig(Rb) + ", C " + fig(2 * half_c) +
+           ", g " + fig(g.gap_m() / kMm) + " mm; tip angle " +
+           fig(g.profile().tip_angle_rad() / kDeg) + " deg");
   const double left_tips = wrap_angle(g.impeller(0).slice_angle_rad(z, t_equivalent)) / kDeg;
   const double right_tips = wrap_angle(g.impeller(1).slice_angle_rad(z, t_equivalent)) / kDeg;
-  text(14, 2.5, "tips of the left impeller at " + fig(left_tips) + " deg, of the right at " +
-                    fig(right_tips) + " deg from +x; seen from +z");
+  text(14, 2.5,
+       "tips of the left impeller at " + fig(left_tips) + " deg, of the right at " +
+           fig(right_tips) + " deg from +x; seen from +z");
 
   // The picture, y up, origin midway between the axes.
   const double cy = kTitleBand_mm + y1;
@@ -96,29 +99,34 @@ std::string cross_section_svg(const ExtruderGeometry& g, double z_m, double angl
   const std::string bores = arc_path(g.barrel().boundary());
   svg << "<defs><clipPath id=\"below-level\"><rect x=\"" << num(x0) << "\" y=\"" << num(y0)
       << "\" width=\"" << num(width) << "\" height=\""
-      << num(std::isfinite(fill_level_m) ? fill_level_m / kMm - y0 : y1 - y0) << "\"/></clipPath></defs>\n";
+      << num(std::isfinite(fill_level_m) ? fill_level_m / kMm - y0 : y1 - y0)
+      << "\"/></clipPath></defs>\n";
   svg << "<path d=\"M " << num(x0 + 2) << " " << num(y0 + 2) << " H " << num(x1 - 2) << " V "
       << num(y1 - 2) << " H " << num(x0 + 2) << " Z " << bores << "\" fill=\"" << kBarrelColour
       << "\" fill-rule=\"evenodd\" stroke=\"" << kInkColour << "\" stroke-width=\"0.3\"/>\n";
-  svg << "<path d=\"" << bores << "\" fill=\"" << kFluidColour << "\" clip-path=\"url(#below-level)\"/>\n";
+  svg << "<path d=\"" << bores << "\" fill=\"" << kFluidColour
+      << "\" clip-path=\"url(#below-level)\"/>\n";
   for (int i = 0; i < 2; ++i) {
     const Impeller& imp = g.impeller(i);
     const double phi = imp.slice_angle_rad(z, t_equivalent);
     svg << "<path d=\"" << arc_path(placed_arcs(imp.profile(), phi, imp.axis())) << "\" fill=\""
         << kImpellerColour << "\" stroke=\"" << kInkColour << "\" stroke-width=\"0.3\"/>\n";
     const Vec2 a = imp.axis() / kMm;
-    svg << "<path d=\"M " << num(a.x() - 1.5) << " " << num(a.y()) << " h 3 M " << num(a.x())
-        << " " << num(a.y() - 1.5) << " v 3\" stroke=\"" << kInkColour << "\" stroke-width=\"0.25\"/>\n";
+    svg << "<path d=\"M " << num(a.x() - 1.5) << " " << num(a.y()) << " h 3 M " << num(a.x()) << " "
+        << num(a.y() - 1.5) << " v 3\" stroke=\"" << kInkColour << "\" stroke-width=\"0.25\"/>\n";
   }
   if (std::isfinite(fill_level_m)) {
     svg << "<path d=\"M " << num(x0 + 2) << " " << num(fill_level_m / kMm) << " H " << num(x1 - 2)
-        << "\" stroke=\"" << kFluidParticleColour << "\" stroke-width=\"0.25\" stroke-dasharray=\"1 1\"/>\n";
+        << "\" stroke=\"" << kFluidParticleColour
+        << "\" stroke-width=\"0.25\" stroke-dasharray=\"1 1\"/>\n";
   }
   if (particles != nullptr && angle_rad == 0) {
     // Particles within half a spacing of the plane; impeller wall particles are carried along
     // their sweep onto the plane, where they lie on the drawn outline.
     const sph::Particles& ps = particles->setup.particles;
-    const double half_slab = particles->dp_m / 2, L = g.length_m();
+    // Half a lattice spacing either side, both ends included: one or two layers of particles.
+    const double half_slab = 0.5 * std::max(particles->dp_m, particles->dz_m) * (1 + 1e-9);
+    const double L = g.length_m();
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (std::abs(std::remainder(ps.z[i] - z, L)) > half_slab) continue;
       Vec2 at(ps.x[i], ps.y[i]);
@@ -132,8 +140,8 @@ std::string cross_section_svg(const ExtruderGeometry& g, double z_m, double angl
           at = imp.axis() + rotate(at - imp.axis(), piece.twist_rad_m != 0 ? turn : 0.0);
         }
       }
-      svg << "<circle cx=\"" << num(at.x() / kMm) << "\" cy=\"" << num(at.y() / kMm)
-          << "\" r=\"" << num(0.3 * particles->dp_m / kMm) << "\" fill=\"" << colour << "\"/>\n";
+      svg << "<circle cx=\"" << num(at.x() / kMm) << "\" cy=\"" << num(at.y() / kMm) << "\" r=\""
+          << num(0.3 * particles->dp_m / kMm) << "\" fill=\"" << colour << "\"/>\n";
     }
   }
   svg << "</g>\n";
@@ -141,23 +149,25 @@ std::string cross_section_svg(const ExtruderGeometry& g, double z_m, double angl
   // Legend and scale bar below the picture.
   const double ly = kTitleBand_mm + (y1 - y0) + 6;
   const auto swatch = [&](double x, const char* colour, const std::string& label) {
-    svg << "<rect x=\"" << num(x) << "\" y=\"" << num(ly - 3) << "\" width=\"4\" height=\"3\" fill=\""
-        << colour << "\" stroke=\"" << kInkColour << "\" stroke-width=\"0.2\"/><text x=\"" << num(x + 5)
-        << "\" y=\"" << num(ly) << "\" font-size=\"3\" fill=\"" << kInkColour << "\">" << label << "</text>\n";
+    svg << "<rect x=\"" << num(x) << "\" y=\"" << num(ly - 3)
+        << "\" width=\"4\" height=\"3\" fill=\"" << colour << "\" stroke=\"" << kInkColour
+        << "\" stroke-width=\"0.2\"/><text x=\"" << num(x + 5) << "\" y=\"" << num(ly)
+        << "\" font-size=\"3\" fill=\"" << kInkColour << "\">" << label << "</text>\n";
   };
   swatch(x0 + 2, kBarrelColour, "barrel (body 0)");
   swatch(x0 + 32, kImpellerColour, "impellers (bodies 1, 2)");
   swatch(x0 + 78, kFluidColour, std::isfinite(fill_level_m) ? "fluid, below - - -" : "fluid");
-  svg << "<path d=\"M " << num(x1 - 4 - kScaleBar_mm) << " " << num(ly) << " h " << num(kScaleBar_mm)
-      << "\" stroke=\"" << kInkColour << "\" stroke-width=\"0.5\"/><text x=\"" << num(x1 - 4 - kScaleBar_mm)
-      << "\" y=\"" << num(ly - 1.5) << "\" font-size=\"3\" fill=\"" << kInkColour << "\">"
-      << static_cast<int>(kScaleBar_mm) << " mm</text>\n";
+  svg << "<path d=\"M " << num(x1 - 4 - kScaleBar_mm) << " " << num(ly) << " h "
+      << num(kScaleBar_mm) << "\" stroke=\"" << kInkColour << "\" stroke-width=\"0.5\"/><text x=\""
+      << num(x1 - 4 - kScaleBar_mm) << "\" y=\"" << num(ly - 1.5) << "\" font-size=\"3\" fill=\""
+      << kInkColour << "\">" << static_cast<int>(kScaleBar_mm) << " mm</text>\n";
   const std::string dots = particles != nullptr && angle_rad == 0
-                               ? "; dots: the particles within dp/2 of the plane (dp = " +
+                               ? "; dots: the particles within half a spacing of the plane (dp = " +
                                      fig(particles->dp_m / kMm) + " mm)"
                                : "";
-  text(ly + 6, 2.5, "Both impellers turn counter-clockwise at " + fig(g.omega_rad_s()) +
-                        " rad/s; periodic length " + fig(g.length_m() / kMm) + " mm");
+  text(ly + 6, 2.5,
+       "Both impellers turn counter-clockwise at " + fig(g.omega_rad_s()) +
+           " rad/s; periodic length " + fig(g.length_m() / kMm) + " mm");
   if (!dots.empty()) text(ly + 9.5, 2.5, dots.substr(2));
   svg << "</svg>\n";
   return svg.str();

@@ -51,13 +51,14 @@ std::string section_name(const SectionSpec& s) {
 }
 
 void check_radii(const scene::GeometryParams& g, std::vector<scene::Error>& errors) {
-  const double Rt = g.tip_radius_mm * kMm, Rs = g.root_radius_mm * kMm, Rb = g.barrel_radius_mm * kMm;
+  const double Rt = g.tip_radius_mm * kMm, Rs = g.root_radius_mm * kMm,
+               Rb = g.barrel_radius_mm * kMm;
   const std::string profile = BooyProfile::invalid_reason(Rt, Rs);
   if (!profile.empty()) errors.push_back({"geometry.root_radius_mm", profile});
   if (!(Rb > Rt)) {
-    errors.push_back({"geometry.barrel_radius_mm",
-                      "must exceed the tip radius R_t = " + mm(Rt) +
-                          ": the tips pass the barrel at the clearance R_b - R_t"});
+    errors.push_back(
+        {"geometry.barrel_radius_mm", "must exceed the tip radius R_t = " + mm(Rt) +
+                                          ": the tips pass the barrel at the clearance R_b - R_t"});
   }
   const double C = Rt + Rs + g.gap_mm * kMm;
   if (!(C < 2 * Rb)) {
@@ -67,7 +68,8 @@ void check_radii(const scene::GeometryParams& g, std::vector<scene::Error>& erro
   }
 }
 
-void check_whole_discs(const std::vector<SectionSpec>& sections, std::vector<scene::Error>& errors) {
+void check_whole_discs(const std::vector<SectionSpec>& sections,
+                       std::vector<scene::Error>& errors) {
   for (const SectionSpec& s : sections) {
     if (s.kind != ElementKind::Kneading) continue;
     const double discs = s.length_m / s.disc_width_m;
@@ -89,7 +91,8 @@ scene::Error screw_seam(const SectionSpec& s, double change_rad) {
   const double L = s.length_m;
   return {"geometry.length_mm",
           "a screw of lead " + mm(s.lead_m) + " turns by " + deg(std::abs(change_rad)) + " over " +
-              mm(L) + ", not a multiple of 180 deg, so the impeller does not repeat across the "
+              mm(L) +
+              ", not a multiple of 180 deg, so the impeller does not repeat across the "
               "periodic boundary; " +
               nearest_lengths(std::floor(L / unit) * unit, std::ceil(L / unit) * unit) +
               " (multiples of half the lead); or set geometry.accept_seam"};
@@ -102,8 +105,8 @@ scene::Error kneading_seam(const SectionSpec& s, double change_rad) {
   for (int k = 1; k <= kMaxDiscsSearched && period == 0; ++k) {
     if (periodic(k * s.stagger_rad)) period = k;
   }
-  std::string nearest = "no number of discs up to " + std::to_string(kMaxDiscsSearched) +
-                        " makes it periodic";
+  std::string nearest =
+      "no number of discs up to " + std::to_string(kMaxDiscsSearched) + " makes it periodic";
   if (period > 0) {
     const double unit = period * (s.length_m / n);
     const int below = (n / period) * period, above = (n / period + 1) * period;
@@ -112,11 +115,11 @@ scene::Error kneading_seam(const SectionSpec& s, double change_rad) {
   }
   std::ostringstream beta;
   beta << std::setprecision(6) << s.stagger_rad / kDeg;
-  return {"geometry.stagger_deg",
-          beta.str() + " deg makes the kneading block non-periodic over " + mm(s.length_m) + " (" +
-              std::to_string(n) + " discs of " + mm(s.length_m / n) + " turn by " +
-              deg(std::abs(change_rad)) + " in all, not a multiple of 180 deg); " + nearest +
-              "; or set geometry.accept_seam"};
+  return {"geometry.stagger_deg", beta.str() + " deg makes the kneading block non-periodic over " +
+                                      mm(s.length_m) + " (" + std::to_string(n) + " discs of " +
+                                      mm(s.length_m / n) + " turn by " + deg(std::abs(change_rad)) +
+                                      " in all, not a multiple of 180 deg); " + nearest +
+                                      "; or set geometry.accept_seam"};
 }
 
 // Combined impeller: names the lengths of its last screw section that would close the twist.
@@ -148,8 +151,10 @@ scene::Error combined_seam(const AxialLayout& layout) {
   }
   return {"geometry.sections",
           "the sections turn by " + deg(std::abs(layout.total_phase_change_rad())) + " in all (" +
-              parts + "; right-handed positive), not a multiple of 180 deg, so the impeller does "
-              "not repeat across the periodic boundary" + nearest + "; or set geometry.accept_seam"};
+              parts +
+              "; right-handed positive), not a multiple of 180 deg, so the impeller does "
+              "not repeat across the periodic boundary" +
+              nearest + "; or set geometry.accept_seam"};
 }
 
 }  // namespace
@@ -185,9 +190,10 @@ std::vector<scene::Error> check_extruder(const scene::Scene& scene) {
   }
   if (scene.fluid.fill_fraction >= 1 && scene.drive.omega_rad_s == 0 &&
       scene.fluid.max_speed_m_s == 0 && scene.fluid.sound_speed_m_s == 0) {
-    errors.push_back({"drive.omega_rad_s", "0 leaves a full extruder without a characteristic "
-                                           "speed (V = omega R_t, c = 10 V); set "
-                                           "fluid.max_speed_m_s or fluid.sound_speed_m_s"});
+    errors.push_back({"drive.omega_rad_s",
+                      "0 leaves a full extruder without a characteristic "
+                      "speed (V = omega R_t, c = 10 V); set "
+                      "fluid.max_speed_m_s or fluid.sound_speed_m_s"});
   }
   if (g.accept_seam || periodic(layout.total_phase_change_rad())) return errors;
   if (g.element == "screw") {

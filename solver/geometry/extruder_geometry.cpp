@@ -32,7 +32,8 @@ double ExtruderGeometry::body_signed_distance(int body, const Eigen::Vector3d& p
 
 double ExtruderGeometry::signed_distance(const Eigen::Vector3d& p, double t_s, double cap_m) const {
   double d = barrel_.signed_distance(Vec2(p.x(), p.y()));
-  for (const Impeller& imp : impellers_) d = std::min(d, imp.signed_distance(p, t_s, std::min(cap_m, std::max(d, 0.0))));
+  for (const Impeller& imp : impellers_)
+    d = std::min(d, imp.signed_distance(p, t_s, std::min(cap_m, std::max(d, 0.0))));
   return d;
 }
 

@@ -34,12 +34,14 @@ class LayerCurves {
     auto it = curves_.find(key);
     if (it != curves_.end()) return it->second;
     if (depth == 0) {
-      return curves_.emplace(key, ClosedCurve::from_arcs(profile_.arcs(), kCurveVertexSpacing_dp * dp_))
+      return curves_
+          .emplace(key, ClosedCurve::from_arcs(profile_.arcs(), kCurveVertexSpacing_dp * dp_))
           .first->second;
     }
     const BooyProfile& p = profile_;
     const auto sd = [&p, twist](const Vec2& q) { return helical_signed_distance(p, q, twist); };
-    return curves_.emplace(key, inner_level_curve(sd, depth, p.tip_radius_m(), kLevelCurveRays, true))
+    return curves_
+        .emplace(key, inner_level_curve(sd, depth, p.tip_radius_m(), kLevelCurveRays, true))
         .first->second;
   }
 
@@ -137,9 +139,9 @@ std::vector<WallPoint> impeller_layer(const Impeller& imp, LayerCurves& curves, 
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     if (!step_before(k)) continue;
     const AxialPiece& before = pieces[k == 0 ? pieces.size() - 1 : k - 1];
-    const auto face = step_face_candidates(imp.profile(), imp.axis(), pieces[k].z0_m,
-                                           before.end_phase() + offset,
-                                           pieces[k].phase0_rad + offset, depth, dp);
+    const auto face =
+        step_face_candidates(imp.profile(), imp.axis(), pieces[k].z0_m, before.end_phase() + offset,
+                             pieces[k].phase0_rad + offset, depth, dp);
     candidates.insert(candidates.end(), face.begin(), face.end());
   }
   for (WallPoint& w : candidates) w.position.z() = layout.wrap_z(w.position.z());
@@ -165,7 +167,8 @@ std::vector<Eigen::Vector3d> fluid_lattice(const ExtruderGeometry& g, double dp,
     for (int k = 0; k < nz; ++k) {
       const Eigen::Vector3d p(x, y, (k + 0.5) * dz);
       bool free = true;
-      for (int b = 0; b < 2 && free; ++b) free = g.impeller(b).signed_distance(p, 0, clearance) >= clearance;
+      for (int b = 0; b < 2 && free; ++b)
+        free = g.impeller(b).signed_distance(p, 0, clearance) >= clearance;
       if (free) per_column[c].push_back(p);
     }
   }
@@ -192,7 +195,8 @@ void add_warnings(const scene::Scene& scene, const ExtruderGeometry& g, sph::Set
   const double seam = g.layout().seam_mismatch_rad();
   if (std::abs(seam) > kPhaseStepTolerance_rad && scene.geometry.accept_seam) {
     setup.warnings.push_back("geometry.accept_seam: the impellers step by " +
-                             std::to_string(seam * 180 / M_PI) + " deg across the periodic boundary");
+                             std::to_string(seam * 180 / M_PI) +
+                             " deg across the periodic boundary");
   }
 }
 
@@ -220,7 +224,8 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
   }
   const double gravity = scene.fluid.gravity_m_s2;
   s.body_force_m_s2 = partial ? Eigen::Vector3d(0, -gravity, 0) : Eigen::Vector3d::Zero();
-  s.max_speed_m_s = partial ? kGravityWaveSpeed_m_s : std::abs(g.omega_rad_s()) * g.profile().tip_radius_m();
+  s.max_speed_m_s =
+      partial ? kGravityWaveSpeed_m_s : std::abs(g.omega_rad_s()) * g.profile().tip_radius_m();
   s.free_surface = partial;
   add_warnings(scene, g, s);
 
@@ -243,6 +248,7 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
   }
 
   const double dz = L / std::max(1L, std::lround(L / dp));
+  out.dz_m = dz;
   std::vector<Eigen::Vector3d> sites = fluid_lattice(g, dp, dz);
   out.full_lattice_count = sites.size();
   out.fill_level_m = fill_level_m(g, scene.fluid.fill_fraction);

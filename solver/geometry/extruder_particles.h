@@ -17,12 +17,13 @@ constexpr double kGravityWaveSpeed_m_s = 0.5;
 
 struct ExtruderParticles {
   sph::Setup setup;
-  double dp_m = 0;                // the particle spacing
+  double dp_m = 0;              // the particle spacing across z
+  double dz_m = 0;              // the fluid lattice's spacing along z: L / round(L / dp)
   std::vector<int> wall_layer;  // per wall particle (index i - n_fluid): 0 is nearest the fluid
   std::vector<double> wall_layer_depth_m;  // depth of each layer below the wall surface
-  double fill_level_m;                  // y of the free surface; +infinity for a full fill
-  std::size_t full_lattice_count = 0;   // fluid lattice sites in the whole free space
-  double fill_fraction_achieved = 1;    // fluid particles / full_lattice_count
+  double fill_level_m;                     // y of the free surface; +infinity for a full fill
+  std::size_t full_lattice_count = 0;      // fluid lattice sites in the whole free space
+  double fill_fraction_achieved = 1;       // fluid particles / full_lattice_count
 };
 
 // Builds the particles of a scene that passed check_extruder (build_extruder keeps the setup).

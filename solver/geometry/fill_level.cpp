@@ -22,7 +22,8 @@ double impeller_area_below(const Impeller& imp, double angle_rad, double level_m
 double free_area_at_phase(const ExtruderGeometry& g, double phase_rad, double level_m) {
   double area = area_below(g.barrel().boundary(), level_m);
   for (int i = 0; i < 2; ++i) {
-    area -= impeller_area_below(g.impeller(i), phase_rad + g.impeller(i).phase_offset_rad(), level_m);
+    area -=
+        impeller_area_below(g.impeller(i), phase_rad + g.impeller(i).phase_offset_rad(), level_m);
   }
   return area;
 }

@@ -12,7 +12,8 @@ constexpr int kGoldenSteps = 60;
 
 }  // namespace
 
-double minimum_over_chain(const std::vector<Arc>& chain, const std::function<double(const Vec2&)>& f) {
+double minimum_over_chain(const std::vector<Arc>& chain,
+                          const std::function<double(const Vec2&)>& f) {
   double best = std::numeric_limits<double>::infinity();
   for (const Arc& a : chain) {
     const auto g = [&](double u) { return f(a.point(a.start_rad + a.sweep_rad * u)); };
@@ -61,9 +62,10 @@ double barrel_clearance_m(const ExtruderGeometry& g, double angle_rad) {
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 2; ++i) {
     const Impeller& imp = g.impeller(i);
-    best = std::min(best, minimum_over_chain(
-                              placed_arcs(imp.profile(), angle_rad + imp.phase_offset_rad(), imp.axis()),
-                              to_barrel));
+    best = std::min(
+        best,
+        minimum_over_chain(
+            placed_arcs(imp.profile(), angle_rad + imp.phase_offset_rad(), imp.axis()), to_barrel));
   }
   return best;
 }
@@ -71,7 +73,8 @@ double barrel_clearance_m(const ExtruderGeometry& g, double angle_rad) {
 namespace {
 
 RangeOverTurn over_turn(const std::function<double(double)>& at, int angles) {
-  RangeOverTurn r{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  RangeOverTurn r{std::numeric_limits<double>::infinity(),
+                  -std::numeric_limits<double>::infinity()};
   for (int i = 0; i < angles; ++i) {
     const double v = at(2 * M_PI * i / angles);
     r.min_m = std::min(r.min_m, v), r.max_m = std::max(r.max_m, v);

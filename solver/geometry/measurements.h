@@ -10,9 +10,11 @@
 namespace twinmix::geometry {
 
 // Minimum of f over the points of a chain of arcs: sampled, then refined by golden section.
-double minimum_over_chain(const std::vector<Arc>& chain, const std::function<double(const Vec2&)>& f);
+double minimum_over_chain(const std::vector<Arc>& chain,
+                          const std::function<double(const Vec2&)>& f);
 
-// The profile's arcs as placed in the plane: turned by angle_rad about the origin, then moved to axis.
+// The profile's arcs as placed in the plane: turned by angle_rad about the origin, then moved to
+// axis.
 std::vector<Arc> placed_arcs(const BooyProfile& profile, double angle_rad, const Vec2& axis_m);
 
 // Smallest distance between the two impellers' cross-sections when the left one's tips stand at

@@ -55,9 +55,9 @@ void PointHash::visit(const Eigen::Vector3d& p, double radius_m, F&& f) const {
         if (it == cells_.end()) continue;
         for (std::uint32_t index : it->second) {
           const Eigen::Vector3d& q = points_[index];
-          const double d = std::sqrt((p.x() - q.x()) * (p.x() - q.x()) +
-                                     (p.y() - q.y()) * (p.y() - q.y()) +
-                                     dz(p.z(), q.z()) * dz(p.z(), q.z()));
+          const double d =
+              std::sqrt((p.x() - q.x()) * (p.x() - q.x()) + (p.y() - q.y()) * (p.y() - q.y()) +
+                        dz(p.z(), q.z()) * dz(p.z(), q.z()));
           f(index, d);
         }
       }

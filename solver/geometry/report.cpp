@@ -18,6 +18,8 @@ constexpr double kDeg = M_PI / 180;
 // Angles over a revolution at which the clearances are measured: every degree.
 constexpr int kAnglesPerTurn = 360;
 
+double tidy(double v) { return v + 0.0; }  // -0 reads as 0
+
 json sections_json(const AxialLayout& layout) {
   json out = json::array();
   double z = 0;
@@ -80,17 +82,21 @@ json geometry_report(const scene::Scene& scene, const ExtruderParticles& ep) {
       {"free_volume_mm3", free_volume_m3(g) / (kMm * kMm * kMm)},
       {"periodic_length_mm", g.length_m() / kMm},
       {"twist_deg", -g.layout().total_phase_change_rad() / kDeg},
-      {"seam_deg", g.layout().seam_mismatch_rad() / kDeg},
+      {"seam_deg", tidy(g.layout().seam_mismatch_rad() / kDeg)},
       {"sections", sections_json(g.layout())},
       {"dp_mm", scene.resolution.dp_mm},
       {"wall_model", scene.wall.model},
       {"wall_layers", ep.wall_layer_depth_m.size()},
       {"fluid_particles", ps.n_fluid},
       {"wall_particles", ps.n_wall()},
-      {"wall_particles_by_body", {{"barrel", by_body[kBarrelBody]},
-                                  {"left_impeller", by_body[kLeftImpellerBody]},
-                                  {"right_impeller", by_body[kRightImpellerBody]}}},
+      {"wall_particles_by_body",
+       {{"barrel", by_body[kBarrelBody]},
+        {"left_impeller", by_body[kLeftImpellerBody]},
+        {"right_impeller", by_body[kRightImpellerBody]}}},
       {"lattice_sites_free_space", ep.full_lattice_count},
+      // The lattice's cells (dp^2 dz each) cover this much of the free volume: the sites keep
+      // dp/2 from the walls, so about dp/2 along the walls is left to the initial over-density.
+      {"lattice_volume_fraction", ep.full_lattice_count * dp * dp * ep.dz_m / free_volume_m3(g)},
       {"fill_fraction_requested", scene.fluid.fill_fraction},
       {"fill_fraction_achieved", ep.fill_fraction_achieved},
       {"fill_level_mm", partial ? json(ep.fill_level_m / kMm) : json(nullptr)},
@@ -101,7 +107,7 @@ json geometry_report(const scene::Scene& scene, const ExtruderParticles& ep) {
       {"omega_rad_s", g.omega_rad_s()},
       {"max_speed_m_s", constants.max_speed_m_s},
       {"sound_speed_m_s", constants.c_m_s},
-      {"gravity_m_s2", -ep.setup.body_force_m_s2.y()},
+      {"gravity_m_s2", tidy(-ep.setup.body_force_m_s2.y())},
       {"warnings", ep.setup.warnings},
   };
 }

@@ -19,8 +19,9 @@ double sweep_segment_distance(const BooyProfile& profile, const Vec2& q, double 
     return std::min(best_m, std::hypot(slice_gap(seg.a_m), dz));
   }
   const double width = seg.b_m - seg.a_m;
-  const int n = std::max(kSweepMinSamples,
-                         static_cast<int>(std::ceil(std::abs(seg.twist_rad_m) * width / kSweepSampleTurn_rad)));
+  const int n = std::max(
+      kSweepMinSamples,
+      static_cast<int>(std::ceil(std::abs(seg.twist_rad_m) * width / kSweepSampleTurn_rad)));
   const double h = width / n;
   const double ratio = (std::sqrt(5.0) - 1) / 2;
   // Between samples f can dip at most lipschitz h / 2 below them: D moves at most |q| per radian.

@@ -59,7 +59,8 @@ std::vector<double> row_positions(const ClosedCurve& curve, double twist, double
     const double len = s[i + 1] - s[i];
     sigma[i + 1] = sigma[i] + (len > 0 ? len * row_metric(0.5 * (a + b), (b - a) / len, twist) : 0);
   }
-  const auto interpolate = [n](const std::vector<double>& from, const std::vector<double>& to, double v) {
+  const auto interpolate = [n](const std::vector<double>& from, const std::vector<double>& to,
+                               double v) {
     auto it = std::upper_bound(from.begin(), from.end(), v);
     std::size_t i = it == from.begin() ? 0 : static_cast<std::size_t>(it - from.begin() - 1);
     i = std::min(i, n - 1);
@@ -72,7 +73,8 @@ std::vector<double> row_positions(const ClosedCurve& curve, double twist, double
     const double m = interpolate(s, sigma, c);
     if (marks.empty() || m - marks.back() > kCornerMerge_dp * dp) marks.push_back(m);
   }
-  if (marks.size() > 1 && marks.front() + total - marks.back() <= kCornerMerge_dp * dp) marks.pop_back();
+  if (marks.size() > 1 && marks.front() + total - marks.back() <= kCornerMerge_dp * dp)
+    marks.pop_back();
   // Two edges nearer than the spacing (a narrow helical tip strip) share one row, midway.
   for (bool merged = true; merged && marks.size() > 1;) {
     merged = false;
@@ -93,7 +95,8 @@ std::vector<double> row_positions(const ClosedCurve& curve, double twist, double
     // rows of a helix continue into each other across the periodic boundary.
     int count = std::max(2, static_cast<int>(std::lround(total / dp)));
     if (count % 2 == 1) count += total / (count + 1) >= kMinWallSpacing_dp * dp ? 1 : -1;
-    for (int j = 0; j < count; ++j) rows.push_back(interpolate(sigma, s, (j + 0.5) * total / count));
+    for (int j = 0; j < count; ++j)
+      rows.push_back(interpolate(sigma, s, (j + 0.5) * total / count));
     return rows;
   }
   const auto s_at = [&](double sig) { return interpolate(sigma, s, std::fmod(sig, total)); };
@@ -167,7 +170,8 @@ std::vector<WallPoint> sample_sweep(const ClosedCurve& curve, const Sweep& sweep
       const double phi = sweep.phase0_rad + k * (z - sweep.z0_m);
       const Vec2 at = sweep.axis_m + rotate(c, phi);
       const Vec2 n_xy = rotate(Vec2(normal.x(), normal.y()), phi);
-      out.push_back({Eigen::Vector3d(at.x(), at.y(), z), Eigen::Vector3d(n_xy.x(), n_xy.y(), normal.z())});
+      out.push_back(
+          {Eigen::Vector3d(at.x(), at.y(), z), Eigen::Vector3d(n_xy.x(), n_xy.y(), normal.z())});
     }
   }
   return out;

@@ -82,7 +82,9 @@ std::vector<Parameter> declare() {
              "Impeller element of the extruder, or a validation geometry (channel: plane walls at "
              "y = 0 and y = H; annulus: coaxial cylinders about z)",
              bind(geo, &G::element)),
-      number("geometry.length_mm", 75, 1, 2000, "mm", "Periodic length of the extruder along z",
+      number("geometry.length_mm", 75, 1, 2000, "mm",
+             "Periodic length of a screw or kneading element along z (a combined impeller's is "
+             "the sum of its sections)",
              bind(geo, &G::length_mm)),
       number("geometry.tip_radius_mm", 25, 1, 500, "mm", "Impeller tip radius R_t",
              bind(geo, &G::tip_radius_mm)),

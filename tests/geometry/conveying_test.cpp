@@ -1,5 +1,6 @@
 // A short coarse SPH run of a screw element: the right-handed screw (docs/geometry.md) conveys the
-// fluid toward +z when the impellers turn counter-clockwise about +z, the left-handed one toward -z.
+// fluid toward +z when the impellers turn counter-clockwise about +z, the left-handed one toward
+// -z.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -20,9 +21,10 @@ constexpr double kEnd_s = 1.0;
 constexpr double kPatternSpeed_m_s = 1.0 * 0.050 / (2 * M_PI);
 
 double mean_axial_velocity_after_run(const std::string& handedness) {
-  const scene::Scene s = testing::resolved({{"geometry", {{"element", "screw"}, {"handedness", handedness}}},
-                                            {"resolution", {{"dp_mm", kDp_mm}}},
-                                            {"wall", {{"model", "adami"}}}});
+  const scene::Scene s =
+      testing::resolved({{"geometry", {{"element", "screw"}, {"handedness", handedness}}},
+                         {"resolution", {{"dp_mm", kDp_mm}}},
+                         {"wall", {{"model", "adami"}}}});
   sph::Simulation sim(s, build_extruder(s));
   while (sim.time() < kEnd_s) sim.step(kEnd_s);
   const sph::Particles& ps = sim.particles();
@@ -35,8 +37,9 @@ TEST(Conveying, RightHandedScrewConveysTowardPlusZAndLeftHandedTowardMinusZ) {
   const auto start = std::chrono::steady_clock::now();
   const double right = mean_axial_velocity_after_run("right");
   const double left = mean_axial_velocity_after_run("left");
-  std::cout << "mean axial velocity after " << kEnd_s << " s: right " << right * 1e3 << " mm/s, left "
-            << left * 1e3 << " mm/s (flight pattern " << kPatternSpeed_m_s * 1e3 << " mm/s); "
+  std::cout << "mean axial velocity after " << kEnd_s << " s: right " << right * 1e3
+            << " mm/s, left " << left * 1e3 << " mm/s (flight pattern " << kPatternSpeed_m_s * 1e3
+            << " mm/s); "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
             << " s wall\n";
   // A clear transport, not noise: a good part of the pattern's speed, never faster than it.

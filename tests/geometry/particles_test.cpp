@@ -86,7 +86,8 @@ void expect_impeller_covered(const scene::Scene& s, const ExtruderParticles& ep,
   const sph::Particles& ps = ep.setup.particles;
   PointHash walls(dp, L);
   for (std::size_t w = 0; w < ps.n_wall(); ++w) {
-    if (ps.body[w] == kLeftImpellerBody + index && ep.wall_layer[w] == 0) walls.insert(rest_position(ps, w));
+    if (ps.body[w] == kLeftImpellerBody + index && ep.wall_layer[w] == 0)
+      walls.insert(rest_position(ps, w));
   }
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0, 1);
@@ -106,7 +107,8 @@ void expect_impeller_covered(const scene::Scene& s, const ExtruderParticles& ep,
   // Faces: points of the planes between pieces that lie on the surface.
   for (const AxialPiece& piece : imp.layout().pieces()) {
     for (int n = 0; n < 2000; ++n) {
-      const Vec2 q = imp.axis() + imp.profile().tip_radius_m() * Vec2(2 * u(rng) - 1, 2 * u(rng) - 1);
+      const Vec2 q =
+          imp.axis() + imp.profile().tip_radius_m() * Vec2(2 * u(rng) - 1, 2 * u(rng) - 1);
       const Eigen::Vector3d p(q.x(), q.y(), piece.z0_m);
       if (std::abs(imp.signed_distance(p, 0)) > 1e-9) continue;
       worst = std::max(worst, walls.distance_to_nearest(p, 3 * dp));
@@ -130,7 +132,8 @@ void expect_normals_into_fluid(const scene::Scene& s, const ExtruderParticles& e
     const Eigen::Vector3d p = rest_position(ps, w);
     const double before = g.body_signed_distance(ps.body[w], p, 0);
     ASSERT_GT(g.body_signed_distance(ps.body[w], p + step * n, 0) - before, 0.5 * step)
-        << "wall particle " << w << " of body " << ps.body[w] << " at " << p.transpose() << " normal " << n.transpose();
+        << "wall particle " << w << " of body " << ps.body[w] << " at " << p.transpose()
+        << " normal " << n.transpose();
   }
 }
 

@@ -20,9 +20,9 @@ constexpr double kDeg = M_PI / 180;
 // Closed forms of the paper's profile. With C0 = R_t + R_s and psi = arccos(C0 / (2 R_t)), the
 // profile is two tip sectors (radius R_t, angle alpha each), two root sectors (R_s, alpha) and
 // four flank regions. A flank region is bounded by the radius from the axis O to the root point S,
-// the flank arc S -> P (radius C0 about Q, |OQ| = R_t, angle psi at Q) and the radius P -> O. O lies
-// on the segment QS, so the region is the circular sector Q-S-P minus the triangle Q-O-P:
-// C0^2 psi / 2 - R_t C0 sin(psi) / 2. Hence A = alpha (R_t^2 + R_s^2) + 2 C0 (C0 psi - R_t sin psi).
+// the flank arc S -> P (radius C0 about Q, |OQ| = R_t, angle psi at Q) and the radius P -> O. O
+// lies on the segment QS, so the region is the circular sector Q-S-P minus the triangle Q-O-P: C0^2
+// psi / 2 - R_t C0 sin(psi) / 2. Hence A = alpha (R_t^2 + R_s^2) + 2 C0 (C0 psi - R_t sin psi).
 double closed_form_profile_area() {
   const double C0 = kRt + kRs, psi = std::acos(C0 / (2 * kRt)), alpha = M_PI / 2 - 2 * psi;
   return alpha * (kRt * kRt + kRs * kRs) + 2 * C0 * (C0 * psi - kRt * std::sin(psi));
@@ -31,7 +31,8 @@ double closed_form_profile_area() {
 // Two discs of radius R_b at distance C: their union is 2 pi R_b^2 minus the lens they share,
 // 2 R_b^2 arccos(C / (2 R_b)) - (C / 2) sqrt(4 R_b^2 - C^2).
 double closed_form_barrel_area(double C) {
-  const double lens = 2 * kRb * kRb * std::acos(C / (2 * kRb)) - C / 2 * std::sqrt(4 * kRb * kRb - C * C);
+  const double lens =
+      2 * kRb * kRb * std::acos(C / (2 * kRb)) - C / 2 * std::sqrt(4 * kRb * kRb - C * C);
   return 2 * M_PI * kRb * kRb - lens;
 }
 
@@ -51,7 +52,8 @@ bool inside_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
   bool inside = false;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
     if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
-        p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x()) {
+        p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) +
+                    poly[i].x()) {
       inside = !inside;
     }
   }
@@ -66,7 +68,8 @@ double brute_distance(const std::vector<Vec2>& pts, const Vec2& p) {
 
 double max_spacing(const std::vector<Vec2>& pts) {
   double s = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) s = std::max(s, (pts[(i + 1) % pts.size()] - pts[i]).norm());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    s = std::max(s, (pts[(i + 1) % pts.size()] - pts[i]).norm());
   return s;
 }
 
@@ -101,7 +104,9 @@ TEST(BooyProfile, ArcsJoinIntoTheClosedTwoLobedCurve) {
     const double phi = a.start_rad + a.sweep_rad;
     return Vec2(-std::sin(phi), std::cos(phi));
   };
-  const auto tangent_at_start = [](const Arc& a) { return Vec2(-std::sin(a.start_rad), std::cos(a.start_rad)); };
+  const auto tangent_at_start = [](const Arc& a) {
+    return Vec2(-std::sin(a.start_rad), std::cos(a.start_rad));
+  };
   EXPECT_NEAR(tangent_at_end(arcs[1]).dot(tangent_at_start(arcs[2])), 1.0, 1e-12);
   const double psi = std::acos(C0 / (2 * kRt));
   EXPECT_NEAR(std::acos(tangent_at_end(arcs[0]).dot(tangent_at_start(arcs[1]))), psi, 1e-9);
@@ -110,7 +115,7 @@ TEST(BooyProfile, ArcsJoinIntoTheClosedTwoLobedCurve) {
 TEST(BooyProfile, AreaMatchesClosedForm) {
   const BooyProfile p(kRt, kRs);
   const double exact = closed_form_profile_area();
-  EXPECT_NEAR(p.area_m2() / exact, 1.0, 1e-3);  // the 0.1 %
+  EXPECT_NEAR(p.area_m2() / exact, 1.0, 1e-3);   // the 0.1 %
   EXPECT_NEAR(p.area_m2() / exact, 1.0, 1e-12);  // both are exact
   // The two-lobed profile lies between its root and tip circles.
   EXPECT_GT(p.area_m2(), M_PI * kRs * kRs);
@@ -134,7 +139,8 @@ TEST(BooyProfile, AreaBelowALevelAddsUp) {
     // Above plus below: the area of the mirror image below -level is the area above level.
     std::vector<Arc> mirrored;
     for (const Arc& a : turned) {
-      mirrored.push_back({Vec2(a.centre.x(), -a.centre.y()), a.radius, -(a.start_rad + a.sweep_rad), a.sweep_rad});
+      mirrored.push_back(
+          {Vec2(a.centre.x(), -a.centre.y()), a.radius, -(a.start_rad + a.sweep_rad), a.sweep_rad});
     }
     EXPECT_NEAR(area_below(turned, level) + area_below(mirrored, -level), p.area_m2(), 1e-15);
   }
@@ -195,7 +201,8 @@ TEST(ExtruderGeometry, GapAgreesWithBruteForceBetweenSampledProfiles) {
   for (double angle_deg : {0.0, 7.0, 33.0, 61.0}) {
     const double a = angle_deg * kDeg;
     const auto left = sample_chain(placed_arcs(g.profile(), a, g.impeller(0).axis()), 1500);
-    const auto right = sample_chain(placed_arcs(g.profile(), a + M_PI / 2, g.impeller(1).axis()), 1500);
+    const auto right =
+        sample_chain(placed_arcs(g.profile(), a + M_PI / 2, g.impeller(1).axis()), 1500);
     double bf = 1e300;
     for (const Vec2& p : left) bf = std::min(bf, brute_distance(right, p));
     EXPECT_NEAR(bf, impeller_gap_m(g, a), max_spacing(left)) << angle_deg;

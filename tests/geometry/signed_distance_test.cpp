@@ -61,7 +61,8 @@ TEST(ImpellerSignedDistance, ScrewMatchesSampledHelicalSurface) {
     EXPECT_EQ(sd < 0, slice < 0);
     EXPECT_LE(std::abs(sd), std::abs(slice) + 1e-12);  // the plane's distance bounds it
     // The periodic images of the surface are sampled by going past the ends.
-    const double bf = sampled_side_distance(imp, profile, p, p.z() - 6.5 * kMm, p.z() + 6.5 * kMm, dz);
+    const double bf =
+        sampled_side_distance(imp, profile, p, p.z() - 6.5 * kMm, p.z() + 6.5 * kMm, dz);
     EXPECT_LE(std::abs(sd), bf + 1e-9) << p.transpose();
     EXPECT_LE(bf - std::abs(sd), bound) << p.transpose();
   }
@@ -101,8 +102,10 @@ void expect_discs_match_prisms(const scene::Scene& s) {
 
 TEST(ImpellerSignedDistance, KneadingBlockIsTheUnionOfItsDiscs) {
   expect_discs_match_prisms(paper("kneading", 1.5));
-  expect_discs_match_prisms(resolved({{"geometry", {{"element", "kneading"}, {"stagger_deg", -30}}}}));
-  expect_discs_match_prisms(resolved({{"geometry", {{"element", "kneading"}, {"stagger_deg", 90}}}}));
+  expect_discs_match_prisms(
+      resolved({{"geometry", {{"element", "kneading"}, {"stagger_deg", -30}}}}));
+  expect_discs_match_prisms(
+      resolved({{"geometry", {{"element", "kneading"}, {"stagger_deg", 90}}}}));
 }
 
 // At the join of the Figure 2 impeller's first screw and its kneading block: the least of the
@@ -123,7 +126,8 @@ TEST(ImpellerSignedDistance, CombinedImpellerAtAScrewKneadingJoin) {
   std::uniform_real_distribution<double> u(-1, 1);
   int tested = 0;
   while (tested < 40) {
-    const Eigen::Vector3d p(imp.axis().x() + 27 * kMm * u(rng), 27 * kMm * u(rng), join + 4 * kMm * u(rng));
+    const Eigen::Vector3d p(imp.axis().x() + 27 * kMm * u(rng), 27 * kMm * u(rng),
+                            join + 4 * kMm * u(rng));
     const double to_disc = prism_distance(imp, disc, p, 0);
     if (to_disc <= 0 || imp.slice_signed_distance(Vec2(p.x(), p.y()), p.z(), 0) <= 0) continue;
     if (imp.signed_distance(p, 0) > 4 * kMm) continue;
@@ -147,7 +151,8 @@ TEST(ImpellerSignedDistance, TurnsRigidlyWithTheImpeller) {
     for (int n = 0; n < 50; ++n) {
       const Eigen::Vector3d p(imp.axis().x() + 27 * kMm * u(rng), 27 * kMm * u(rng), uz(rng));
       const Vec2 back = imp.axis() + rotate(Vec2(p.x(), p.y()) - imp.axis(), -omega * t);
-      EXPECT_NEAR(imp.signed_distance(p, t), imp.signed_distance({back.x(), back.y(), p.z()}, 0), 1e-12);
+      EXPECT_NEAR(imp.signed_distance(p, t), imp.signed_distance({back.x(), back.y(), p.z()}, 0),
+                  1e-12);
     }
   }
 }
@@ -155,11 +160,13 @@ TEST(ImpellerSignedDistance, TurnsRigidlyWithTheImpeller) {
 TEST(ExtruderSignedDistance, IsTheNearestWallOfAnyBody) {
   const ExtruderGeometry g(paper("combined", 1.5));
   std::mt19937 rng(19);
-  std::uniform_real_distribution<double> ux(-50 * kMm, 50 * kMm), uy(-30 * kMm, 30 * kMm), uz(0, g.length_m());
+  std::uniform_real_distribution<double> ux(-50 * kMm, 50 * kMm), uy(-30 * kMm, 30 * kMm),
+      uz(0, g.length_m());
   for (int n = 0; n < 300; ++n) {
     const Eigen::Vector3d p(ux(rng), uy(rng), uz(rng));
     double expected = 1e300;
-    for (int b = 0; b < kBodyCount; ++b) expected = std::min(expected, g.body_signed_distance(b, p, 0.4));
+    for (int b = 0; b < kBodyCount; ++b)
+      expected = std::min(expected, g.body_signed_distance(b, p, 0.4));
     EXPECT_NEAR(g.signed_distance(p, 0.4), expected, 1e-12);
   }
 }
