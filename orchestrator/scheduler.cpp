@@ -145,6 +145,7 @@ void Scheduler::loop() {
       launch_queued();
       for (const auto& event : backend_->poll(options_.tick)) handle(event);
       flush_progress();
+      check_cancelled_elsewhere();
     } catch (const std::exception& e) {
       // A locked or full database: keep the runs going and try again on the next tick.
       report_error(e.what());
@@ -350,6 +351,18 @@ void Scheduler::flush_progress() {
           ""});
   }
   if (any) notify_changed();
+}
+
+// Progress writes notice a cancellation too, but a run may print nothing for a long time.
+void Scheduler::check_cancelled_elsewhere() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_cancel_check_ < options_.cancel_check) return;
+  last_cancel_check_ = now;
+  for (auto& [run_id, active] : active_) {
+    if (active->cancelled || store_.is_running(run_id, active->attempt)) continue;
+    active->cancelled = true;
+    backend_->cancel(run_id);
+  }
 }
 
 void Scheduler::emit(const SchedulerEvent& event) {

@@ -38,6 +38,8 @@ struct SchedulerOptions {
   std::filesystem::path runs_root;                // empty: <db>.runs next to the database
   std::chrono::milliseconds tick{200};            // longest wait between looks at the queue
   std::chrono::milliseconds progress_flush{500};  // progress is written at most this often
+  // How often runs are checked for a cancellation made by another process (twinmix study cancel).
+  std::chrono::milliseconds cancel_check{2000};
 };
 
 struct SchedulerEvent {
@@ -87,6 +89,7 @@ class Scheduler {
   void handle(const BackendEvent& event);
   void finish(Active& active, const ExitInfo& exit);
   void flush_progress();
+  void check_cancelled_elsewhere();
   void retry_unfinished();
   void apply_cancels();
   void emit(const SchedulerEvent& event);
@@ -105,7 +108,7 @@ class Scheduler {
   std::map<std::string, std::unique_ptr<Active>> active_;  // by run id; scheduler thread only
   std::vector<std::unique_ptr<Active>>
       unfinished_;  // ended attempts the store could not record yet
-  std::chrono::steady_clock::time_point last_flush_;
+  std::chrono::steady_clock::time_point last_flush_, last_cancel_check_;
 
   std::mutex mutex_;  // guards cancels_; changed_ wakes wait_until_settled()
   std::vector<std::string> cancels_;

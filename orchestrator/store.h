@@ -171,6 +171,8 @@ class Store {
   // The end of an attempt whose run was cancelled while it ran.
   void record_cancelled_attempt(const std::string& run_id, int attempt,
                                 const nlohmann::json& provenance);
+  // Whether the run is still running that attempt (false: cancelled from another process).
+  bool is_running(const std::string& run_id, int attempt) const;
   // Runs recorded as running (after a restart: left by a dead orchestrator).
   std::vector<ClaimedRun> running_runs() const;
   // Back to the queue without counting a failure (the orchestrator, not the run, was interrupted).

@@ -195,6 +195,15 @@ std::vector<std::pair<std::string, std::size_t>> Store::points_of_run(
   return out;
 }
 
+bool Store::is_running(const std::string& run_id, int attempt) const {
+  std::lock_guard lock(mutex_);
+  auto s = db_->prepare(
+      "SELECT 1 FROM runs WHERE run_id = ? AND attempt = ? AND "
+      "status = 'running'");
+  s.bind(1, run_id).bind(2, attempt);
+  return s.step();
+}
+
 std::map<std::string, Curve> Store::curves(const std::string& run_id) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare("SELECT volume, t_s, m FROM curves WHERE run_id = ? ORDER BY volume, idx");

@@ -33,13 +33,6 @@ json kneading_study() {
     "axes": {"geometry.stagger_deg": [60]}})");
 }
 
-bool process_gone(pid_t pid) {
-  if (::kill(pid, 0) != 0) return errno == ESRCH;
-  const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
-  const auto close = stat.rfind(')');
-  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z';
-}
-
 TEST(StudyCommand, InvalidStudyIsRefusedWholeAndTheDatabaseIsUnchanged) {
   TempDir dir;
   const std::string db = dir / "s.db";
@@ -141,7 +134,7 @@ TEST(StudyCommand, CurvesInTheDatabaseAndTheExportEqualResultJsonExactly) {
 TEST(StudyCommand, KilledOrchestratorResumesWithoutLosingOrRepeatingRuns) {
   TempDir dir;
   json spec = testing::channel_grid_study("resume");
-  spec["base"]["time"]["end_s"] = 0.1;
+  spec["base"]["time"]["end_s"] = 0.2;  // runs of 2-4 s: a killed one is mid-run
   write_text(dir / "grid.json", spec.dump());
   const std::string db = dir / "g.db";
   const std::vector<std::string> command = {kTwinmix,    "study", dir / "grid.json", "--db", db,
@@ -173,9 +166,10 @@ TEST(StudyCommand, KilledOrchestratorResumesWithoutLosingOrRepeatingRuns) {
   ASSERT_TRUE(mid_study) << read_text(dir / "first.err");
   ASSERT_EQ(::kill(orchestrator, SIGKILL), 0);
   EXPECT_EQ(testing::wait_exit(orchestrator, 10s), 128 + SIGKILL);
-  // Its children die with it (they would otherwise go on writing into their run directories).
+  // Its children die with it at once (they would otherwise go on writing into their run
+  // directories for seconds).
   for (pid_t child : children) {
-    EXPECT_TRUE(testing::wait_for([&] { return process_gone(child); }, 5s)) << child;
+    EXPECT_TRUE(testing::wait_for([&] { return testing::process_gone(child); }, 1s)) << child;
   }
   std::map<std::string, int> attempts_before;
   {

@@ -230,6 +230,23 @@ TEST_F(SchedulerTest, CancelStopsRunningAndQueuedRuns) {
   EXPECT_EQ(launch_count(), 1u);
 }
 
+TEST_F(SchedulerTest, CancelFromAnotherProcessStopsASilentRun) {
+  ::setenv("FAKE_SLEEP_S", "30", 1);  // prints no progress while it sleeps
+  Store store(dir_ / "s.db");
+  auto s = scheduler(store, 1);
+  s->start();
+  ExpandedStudy study = grid();
+  study.points.resize(1);
+  s->submit(study);
+  ASSERT_TRUE(testing::wait_for([&] { return launch_count() == 1; }, 10s));
+  std::this_thread::sleep_for(200ms);  // its first progress line is written and flushed
+  Store other(store.path());           // as `twinmix study cancel` does, on its own connection
+  ASSERT_EQ(other.cancel_study(study.study_id).cancelled_running.size(), 1u);
+  const std::string run_id = study.points[0].run_id;
+  EXPECT_TRUE(testing::wait_for([&] { return count_events(store, run_id, "stopped") == 1; }, 6s));
+  EXPECT_EQ(store.run(run_id)->status, RunStatus::Cancelled);
+}
+
 TEST_F(SchedulerTest, StopRequeuesRunningRunsAndTheNextStartFinishesThem) {
   ::setenv("FAKE_SLEEP_S", "30", 1);
   Store store(dir_ / "s.db");
@@ -273,6 +290,36 @@ TEST_F(SchedulerTest, RestartImportsFinishedResultsAndRequeuesInterruptedRuns) {
   EXPECT_EQ(store.run(interrupted->run_id)->attempt, 2);
   EXPECT_EQ(store.run(interrupted->run_id)->failures, 0);
   EXPECT_EQ(launch_count(), 1u);  // only the interrupted one ran again
+}
+
+TEST_F(SchedulerTest, ASilentChildDiesWithItsOrchestrator) {
+  ::setenv("FAKE_SLEEP_S", "30", 1);  // writes nothing while it sleeps: no SIGPIPE to end it
+  ExpandedStudy study = grid();
+  study.points.resize(1);
+  const pid_t orchestrator = ::fork();
+  ASSERT_GE(orchestrator, 0);
+  if (orchestrator == 0) {  // an orchestrator process of its own, killed below
+    Store store(dir_ / "s.db");
+    auto s = scheduler(store, 1);
+    s->start();
+    s->submit(study);
+    std::this_thread::sleep_for(60s);
+    ::_exit(0);
+  }
+  const auto pid_file =
+      RunDirectory(default_runs_root(dir_ / "s.db"), study.points[0].run_id).path() / "pid";
+  pid_t child = 0;
+  const bool started = testing::wait_for(
+      [&] {
+        child = std::atoi(testing::read_text(pid_file).c_str());
+        return child > 0 && launch_count() == 1;
+      },
+      10s);
+  ::kill(orchestrator, SIGKILL);
+  ::waitpid(orchestrator, nullptr, 0);
+  ASSERT_TRUE(started);
+  EXPECT_TRUE(testing::wait_for([&] { return testing::process_gone(child); }, 1s));
+  ::kill(-child, SIGKILL);  // its `sleep`, in the child's process group
 }
 
 TEST_F(SchedulerTest, OneOrchestratorPerDatabase) {
