@@ -11,7 +11,7 @@ nlohmann::json Instability::to_json() const {
           {"position_m", {x_m, y_m, z_m}}, {"what", what}};
 }
 
-std::optional<Instability> check_stability(const sph::Simulation& sim) {
+std::optional<Instability> check_stability(const sph::Simulation& sim, double max_density_deviation) {
   const sph::Particles& ps = sim.particles();
   const double rho0 = sim.constants().rho0_kg_m3, c = sim.constants().c_m_s;
   std::size_t first = std::numeric_limits<std::size_t>::max();
@@ -19,7 +19,7 @@ std::optional<Instability> check_stability(const sph::Simulation& sim) {
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
     const double v2 = ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i];
     const bool finite = std::isfinite(ps.x[i] + ps.y[i] + ps.z[i] + v2 + ps.rho[i]);
-    if (!finite || std::abs(ps.rho[i] / rho0 - 1) > kMaxDensityDeviation || v2 > c * c) {
+    if (!finite || std::abs(ps.rho[i] / rho0 - 1) > max_density_deviation || v2 > c * c) {
       first = std::min(first, i);
     }
   }
@@ -29,9 +29,9 @@ std::optional<Instability> check_stability(const sph::Simulation& sim) {
   const double v = std::sqrt(ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i]);
   if (!std::isfinite(ps.x[i] + ps.y[i] + ps.z[i] + v + ps.rho[i])) {
     what << "non-finite state (position, velocity or density is NaN or Inf)";
-  } else if (std::abs(ps.rho[i] / rho0 - 1) > kMaxDensityDeviation) {
+  } else if (std::abs(ps.rho[i] / rho0 - 1) > max_density_deviation) {
     what << "density deviation " << std::abs(ps.rho[i] / rho0 - 1) << " exceeds "
-         << kMaxDensityDeviation;
+         << max_density_deviation;
   } else {
     what << "speed " << v << " m/s exceeds the speed of sound " << c << " m/s";
   }

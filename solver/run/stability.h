@@ -20,11 +20,9 @@ struct Instability {
   nlohmann::json to_json() const;
 };
 
-// Bounds: every fluid value finite; |rho / rho0 - 1| below kMaxDensityDeviation (ten times the 1 %
-// that c = 10 V promises); speed below the speed of sound. Returns the first fluid particle (lowest
-// index) that breaks a bound, so the report does not depend on the thread count.
-std::optional<Instability> check_stability(const sph::Simulation& sim);
-
-inline constexpr double kMaxDensityDeviation = 0.1;
+// Bounds: every fluid value finite; |rho / rho0 - 1| below max_density_deviation
+// (stability.max_density_deviation); speed below the speed of sound. Returns the first fluid
+// particle (lowest index) that breaks a bound, so the report does not depend on the thread count.
+std::optional<Instability> check_stability(const sph::Simulation& sim, double max_density_deviation);
 
 }  // namespace twinmix::run

@@ -62,6 +62,7 @@ std::vector<Parameter> declare() {
   using W = WallParams;
   using T = TimeParams;
   using P = PhysicsParams;
+  using S = StabilityParams;
   const auto geo = &Scene::geometry;
   const auto fl = &Scene::fluid;
   const auto dr = &Scene::drive;
@@ -69,6 +70,7 @@ std::vector<Parameter> declare() {
   const auto wa = &Scene::wall;
   const auto ti = &Scene::time;
   const auto ph = &Scene::physics;
+  const auto st = &Scene::stability;
   auto analysis = [](const std::string& key) {
     return [key](Scene& s, const json& v) { assign_analysis(s, key, v); };
   };
@@ -148,6 +150,10 @@ std::vector<Parameter> declare() {
       number("drive.omega_rad_s", 1.0, -1000, 1000, "rad/s",
              "Angular speed of both impellers (annulus: of the inner cylinder), about +z",
              bind(dr, &D::omega_rad_s)),
+      number("drive.spin_up_s", 1.0, 0, 1e4, "s",
+             "Rotation rises from rest to omega over this time (half-cosine ramp), so that the "
+             "weakly compressible fluid sees no impulsive start; 0 = impulsive (docs/physics.md)",
+             bind(dr, &D::spin_up_s)),
       number("drive.wall_speed_m_s", 0, -100, 100, "m/s",
              "Channel: speed of the upper wall along x (Couette)", bind(dr, &D::wall_speed_m_s)),
       number("drive.body_force_m_s2", 0, -1e4, 1e4, "m/s^2",
@@ -183,6 +189,11 @@ std::vector<Parameter> declare() {
              bind(ph, &P::viscosity_xi)),
       number("physics.eta2_over_h2", 0.01, 1e-6, 1, "", "eta^2 / h^2 of eq. (6)",
              bind(ph, &P::eta2_over_h2)),
+
+      number("stability.max_density_deviation", 0.1, 1e-4, 10, "",
+             "A run stops as unstable when any |rho / rho0 - 1| exceeds this (ten times the 1 % "
+             "that c = 10 V promises)",
+             bind(st, &S::max_density_deviation)),
 
       boolean("analysis.mixing", true, "Record the mixing measure <M>(t) of eq. (8)",
               analysis("mixing")),

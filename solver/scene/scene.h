@@ -11,71 +11,76 @@ namespace twinmix::scene {
 
 // One section of a combined impeller (Figure 2 of the paper).
 struct Section {
-  std::string element;  // "screw" or "kneading"
+  std::string element{};  // "screw" or "kneading"
   double length_mm = 0;
   double lead_mm = 0;       // screw only; 0 means geometry.lead_mm
-  std::string handedness;   // screw only; "" means geometry.handedness
+  std::string handedness{};   // screw only; "" means geometry.handedness
   double stagger_deg = 0;   // kneading only; 0 means geometry.stagger_deg
 };
 
 struct GeometryParams {
-  std::string element;  // screw | kneading | combined | channel | annulus
+  std::string element{};  // screw | kneading | combined | channel | annulus
   // Extruder (section 3 of the paper).
-  double length_mm;
-  double tip_radius_mm;
-  double root_radius_mm;
-  double barrel_radius_mm;
-  double gap_mm;
-  double lead_mm;
-  std::string handedness;  // right | left
-  double disc_width_mm;
-  double stagger_deg;
-  std::vector<Section> sections;
-  bool accept_seam;
+  double length_mm{};
+  double tip_radius_mm{};
+  double root_radius_mm{};
+  double barrel_radius_mm{};
+  double gap_mm{};
+  double lead_mm{};
+  std::string handedness{};  // right | left
+  double disc_width_mm{};
+  double stagger_deg{};
+  std::vector<Section> sections{};
+  bool accept_seam{};
   // Validation geometries: plane channel (walls at y = 0 and y = H, periodic in x and z) and
   // annulus (cylinders about the z axis, periodic in z).
-  double channel_height_mm;
-  double periodic_length_mm;
-  double inner_radius_mm;
-  double outer_radius_mm;
+  double channel_height_mm{};
+  double periodic_length_mm{};
+  double inner_radius_mm{};
+  double outer_radius_mm{};
 };
 
 struct FluidParams {
-  double density_kg_m3;
-  double viscosity_pa_s;
-  double fill_fraction;
-  double max_speed_m_s;    // V in eq. (5); 0 = derived from the scene
-  double sound_speed_m_s;  // c in eq. (5); 0 = 10 V
-  double gravity_m_s2;     // along -y, applied only when the fluid has a free surface
-  double initial_overdensity;  // rho(t=0)/rho0 - 1 for a full fill (paper section 3)
+  double density_kg_m3{};
+  double viscosity_pa_s{};
+  double fill_fraction{};
+  double max_speed_m_s{};    // V in eq. (5); 0 = derived from the scene
+  double sound_speed_m_s{};  // c in eq. (5); 0 = 10 V
+  double gravity_m_s2{};     // along -y, applied only when the fluid has a free surface
+  double initial_overdensity{};  // rho(t=0)/rho0 - 1 for a full fill (paper section 3)
 };
 
 struct DriveParams {
-  double omega_rad_s;       // impellers / inner cylinder
-  double wall_speed_m_s;    // channel: upper wall speed along x (Couette)
-  double body_force_m_s2;   // channel: along x; annulus: along z (Poiseuille driving)
+  double omega_rad_s{};       // impellers / inner cylinder
+  double spin_up_s{};         // time over which the rotation rises smoothly from rest to omega
+  double wall_speed_m_s{};    // channel: upper wall speed along x (Couette)
+  double body_force_m_s2{};   // channel: along x; annulus: along z (Poiseuille driving)
 };
 
 struct ResolutionParams {
-  double dp_mm;
-  double h_over_dp;
+  double dp_mm{};
+  double h_over_dp{};
 };
 
 struct WallParams {
-  std::string model;  // adami | monaghan
-  int layers;         // adami: number of dummy layers; 0 = ceil(2h/dp)
+  std::string model{};  // adami | monaghan
+  int layers{};         // adami: number of dummy layers; 0 = ceil(2h/dp)
 };
 
 struct TimeParams {
-  double end_s;
-  double output_every_s;
-  double cfl;        // factor of eq. (7)
-  double force_cfl;  // factor of the acceleration criterion dt = k sqrt(h/|a|)
+  double end_s{};
+  double output_every_s{};
+  double cfl{};        // factor of eq. (7)
+  double force_cfl{};  // factor of the acceleration criterion dt = k sqrt(h/|a|)
+};
+
+struct StabilityParams {
+  double max_density_deviation{};  // |rho / rho0 - 1| beyond which a run stops as unstable
 };
 
 struct PhysicsParams {
-  double viscosity_xi;   // xi of eq. (6)
-  double eta2_over_h2;   // eta^2 / h^2 of eq. (6)
+  double viscosity_xi{};   // xi of eq. (6)
+  double eta2_over_h2{};   // eta^2 / h^2 of eq. (6)
 };
 
 struct Scene {
@@ -86,13 +91,14 @@ struct Scene {
   WallParams wall;
   TimeParams time;
   PhysicsParams physics;
+  StabilityParams stability;
   nlohmann::json analysis;  // group of analysis requests; interpreted by the analysis library
   nlohmann::json resolved;  // the whole scene with every default filled in
 };
 
 struct Error {
-  std::string path;    // JSON path, e.g. "fluid.viscosity_pa_s"
-  std::string reason;  // human readable
+  std::string path{};    // JSON path, e.g. "fluid.viscosity_pa_s"
+  std::string reason{};  // human readable
 };
 
 struct Resolution {

@@ -89,7 +89,7 @@ json case_scene(const std::string& name, double dp_mm, const std::string& wall_m
                      {"inner_radius_mm", kInnerRadius_mm},
                      {"outer_radius_mm", kOuterRadius_mm}};
     s["time"] = {{"end_s", kCylinderTime_s}, {"output_every_s", kCylinderTime_s / 10}};
-    s["drive"] = {{"omega_rad_s", kInnerOmega_rad_s}};
+    s["drive"] = {{"omega_rad_s", kInnerOmega_rad_s}, {"spin_up_s", 0.0}};
     if (name == "annulus") s["drive"]["body_force_m_s2"] = kAnnulusForce_m_s2;
   }
   return s;

@@ -106,6 +106,7 @@ sph::Setup build_annulus(const scene::Scene& scene) {
   }
   s.bodies.resize(2);
   s.bodies[0].omega_rad_s = scene.drive.omega_rad_s;
+  s.bodies[0].spin_up_s = scene.drive.spin_up_s;
   const double F = scene.drive.body_force_m_s2;
   s.body_force_m_s2 = Eigen::Vector3d(0, 0, F);
   const double nu = scene.fluid.viscosity_pa_s / rho0;
