@@ -21,6 +21,8 @@ commands:
   study explain RUN_ID --db FILE
                           what went into a run id
   export --db FILE --study ID --format csv|json
+  serve --db FILE [--host H] [--port P] [--workers N] [--token T] [--web DIR]
+                          the HTTP API and dashboard, with local workers
   scene --doc             the scene parameter table (Markdown)
   scene --check FILE      validate a scene file and print it with every default filled in
 )";
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
       {"geometry", geometry_command},
       {"study", study_command},
       {"export", export_command},
+      {"serve", serve_command},
   };
   if (argc < 2 || commands.find(argv[1]) == commands.end()) {
     std::cerr << kUsage;

@@ -1,0 +1,128 @@
+// twinmix serve: the HTTP service and dashboard in one process with the scheduler and its local
+// workers. Stops cleanly on SIGINT or SIGTERM: event streams end, the server stops accepting,
+// running runs are stopped and queued again (the next serve resumes them).
+#include <pthread.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "app/commands.h"
+#include "orchestrator/http_service.h"
+#include "orchestrator/local_backend.h"
+#include "orchestrator/scheduler.h"
+#include "orchestrator/store.h"
+
+namespace twinmix::app {
+namespace {
+
+namespace orc = twinmix::orchestrator;
+namespace fs = std::filesystem;
+
+constexpr int kExitUsage = 2;
+constexpr int kDefaultPort = 8080;
+constexpr int kMaxPort = 65535;
+constexpr int kDefaultMaxAttempts = 3;
+
+constexpr const char* kUsage =
+    "usage: twinmix serve --db FILE [--host 127.0.0.1] [--port 8080] [--workers N]\n"
+    "                     [--threads-per-run M] [--max-attempts K] [--token T] [--web DIR]\n"
+    "                     [--cors-origin ORIGIN] [--max-body-bytes B] [--http-threads H]\n"
+    "  Binding to an address other than loopback requires --token; mutating requests then need\n"
+    "  'Authorization: Bearer T'. --web defaults to the web/ folder of the source tree.\n";
+
+int int_flag(const Args& args, const std::string& flag, int fallback, int low, int high) {
+  const std::string text = flag_value(args, flag, std::to_string(fallback));
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || value < low || value > high)
+    throw std::invalid_argument(flag + " needs an integer in [" + std::to_string(low) + ", " +
+                                std::to_string(high) + "]");
+  return int(value);
+}
+
+// web/ beside the program's source tree (build/app/twinmix -> web/), else ./web.
+fs::path default_web_root() {
+  std::error_code ec;
+  const fs::path exe = orc::current_executable();
+  for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
+       dir = dir.parent_path()) {
+    if (fs::is_regular_file(dir / "web" / "index.html", ec)) return dir / "web";
+  }
+  return fs::path("web");
+}
+
+}  // namespace
+
+int serve_command(const Args& args) {
+  if (has_flag(args, "--help")) {
+    std::cerr << kUsage;
+    return 0;
+  }
+  const std::string db = flag_value(args, "--db", "");
+  if (db.empty()) {
+    std::cerr << kUsage;
+    return kExitUsage;
+  }
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = int_flag(args, "--threads-per-run", 1, 1, 1024);
+  const int workers = int_flag(args, "--workers", std::max(1, cores / threads), 1, 1024);
+
+  orc::HttpOptions http;
+  http.host = flag_value(args, "--host", "127.0.0.1");
+  http.port = int_flag(args, "--port", kDefaultPort, 0, kMaxPort);
+  http.token = flag_value(args, "--token", "");
+  http.web_root = flag_value(args, "--web", default_web_root().string());
+  http.cors_origin = flag_value(args, "--cors-origin", "");
+  http.max_body_bytes = std::size_t(int_flag(args, "--max-body-bytes",
+                                             int(orc::HttpOptions::kDefaultMaxBodyBytes), 1024,
+                                             1 << 30));
+  http.threads = std::size_t(
+      int_flag(args, "--http-threads", int(orc::HttpOptions::kDefaultThreads), 1, 4096));
+
+  // Signals are taken by sigwait() on this thread only; every thread started below inherits
+  // the mask, so none of them is interrupted.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  orc::Store store(db);
+  orc::SchedulerOptions options;
+  options.threads_per_run = threads;
+  options.max_attempts = int_flag(args, "--max-attempts", kDefaultMaxAttempts, 1, 100);
+  orc::LocalBackendOptions local;
+  local.executable = orc::current_executable();
+  local.slots = std::size_t(workers);
+  orc::Scheduler scheduler(store, std::make_unique<orc::LocalBackend>(local), options);
+  orc::HttpService service(store, scheduler, http);
+  scheduler.set_listener([&service](const orc::SchedulerEvent& e) {
+    if (e.kind == orc::SchedulerEvent::Kind::Error)
+      std::cerr << "twinmix serve: " << e.message << "\n";
+    service.events().publish(e);
+  });
+  scheduler.start();
+  service.start();
+  const std::string host = http.host.find(':') != std::string::npos ? "[" + http.host + "]" : http.host;
+  std::cout << "twinmix serve: dashboard at http://" << host << ":" << service.port() << "/ ("
+            << workers << " workers x " << threads << " threads, database " << db << ")"
+            << std::endl;
+
+  int sig = 0;
+  sigwait(&stop_signals, &sig);
+  std::cerr << "twinmix serve: " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+            << ", stopping (running runs are queued again)\n";
+  service.stop();
+  scheduler.stop();
+  return 0;
+}
+
+}  // namespace twinmix::app

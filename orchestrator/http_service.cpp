@@ -1,0 +1,292 @@
+#include "orchestrator/http_service.h"
+
+#include <sys/socket.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include "orchestrator/http_errors.h"
+#include "orchestrator/http_json.h"
+#include "orchestrator/http_security.h"
+#include "orchestrator/http_static.h"
+#include "orchestrator/study.h"
+
+namespace twinmix::orchestrator {
+namespace {
+
+using nlohmann::json;
+using httplib::Request;
+using httplib::Response;
+
+// cpp-httplib listens with a backlog of 5, which drops connections when many clients connect at
+// once; the socket is listened on again with this backlog once bound.
+constexpr int kListenBacklog = 512;
+constexpr std::size_t kKeepAliveMaxRequests = 10000;
+constexpr std::size_t kMaxIdLength = 128;
+
+bool is_hex_id(const std::string& id) {
+  return !id.empty() && id.size() <= 64 && id.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+struct ParsedBody {
+  json value;
+  std::string error;
+};
+
+// Parses a request body as JSON with bounded nesting; syntax errors are values.
+ParsedBody parse_body(const std::string& body) {
+  ParsedBody out;
+  if (body.empty()) {
+    out.error = "the request body is empty; send a JSON study";
+    return out;
+  }
+  bool too_deep = false;
+  const json::parser_callback_t limit_depth = [&too_deep](int depth, json::parse_event_t,
+                                                          json&) {
+    if (depth > HttpOptions::kMaxJsonDepth) too_deep = true;
+    return !too_deep;
+  };
+  try {
+    out.value = json::parse(body, limit_depth);
+  } catch (const json::exception& e) {
+    out.error = std::string("malformed JSON: ") + e.what();
+    return out;
+  }
+  if (too_deep) {
+    out.value = nullptr;
+    out.error = "JSON nested deeper than " + std::to_string(HttpOptions::kMaxJsonDepth) + " levels";
+  }
+  return out;
+}
+
+json submit_json(const SubmitOutcome& o) {
+  return {{"existed", o.existed}, {"runs", o.runs},         {"queued", o.queued},
+          {"requeued", o.requeued}, {"reused", o.reused}, {"active", o.active}};
+}
+
+}  // namespace
+
+HttpService::HttpService(Store& store, Scheduler& scheduler, HttpOptions options)
+    : store_(store), scheduler_(scheduler), options_(std::move(options)) {
+  if (!is_loopback_host(options_.host) && options_.token.empty())
+    throw std::invalid_argument("binding to " + options_.host +
+                                " (not loopback) requires --token: every mutating request must "
+                                "then carry Authorization: Bearer <token>");
+  if (options_.threads == 0) throw std::invalid_argument("the server needs at least one thread");
+  routes();
+}
+
+HttpService::~HttpService() { stop(); }
+
+void HttpService::routes() {
+  const std::size_t threads = options_.threads;
+  server_.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  server_.set_payload_max_length(options_.max_body_bytes);
+  server_.set_keep_alive_max_count(kKeepAliveMaxRequests);
+  server_.set_socket_options([this](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    listen_fd_ = sock;
+  });
+
+  server_.set_pre_routing_handler([this](const Request& req, Response& res) {
+    apply_cors(req, res, options_.cors_origin);
+    res.set_header("X-Content-Type-Options", "nosniff");
+    if (is_mutating(req.method) && !has_bearer_token(req, options_.token)) {
+      res.set_header("WWW-Authenticate", "Bearer");
+      send_error(res, 401, default_error_message(401));
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  const httplib::Server::HandlerWithResponse json_errors = [](const Request&, Response& res) {
+    if (res.body.empty()) send_error(res, res.status, default_error_message(res.status));
+    return httplib::Server::HandlerResponse::Handled;
+  };
+  server_.set_error_handler(json_errors);
+  server_.set_exception_handler([](const Request&, Response& res, std::exception_ptr ep) {
+    std::string what = "internal error";
+    try {
+      if (ep) std::rethrow_exception(ep);
+    } catch (const StoreError& e) {
+      what = std::string("database: ") + e.what();
+    } catch (const std::exception& e) {
+      what = e.what();
+    } catch (...) {
+    }
+    send_error(res, 500, what);
+  });
+
+  server_.Get("/api/health", [this](const Request&, Response& res) {
+    send_json(res, 200, {{"status", "ok"}, {"schema_version", store_.schema_version()}});
+  });
+  server_.Get("/api/studies", [this](const Request&, Response& res) {
+    json list = json::array();
+    for (const auto& s : store_.studies()) list.push_back(study_status_json(s));
+    send_json(res, 200, {{"studies", list}});
+  });
+  server_.Post("/api/studies",
+               [this](const Request& req, Response& res) { submit_study(req, res); });
+  server_.Get(R"(/api/studies/([^/]+))",
+              [this](const Request& req, Response& res) { study(req, res); });
+  server_.Get(R"(/api/studies/([^/]+)/runs)",
+              [this](const Request& req, Response& res) { study_runs(req, res); });
+  server_.Post(R"(/api/studies/([^/]+)/cancel)",
+               [this](const Request& req, Response& res) { cancel_study(req, res); });
+  server_.Get(R"(/api/studies/([^/]+)/trends)",
+              [this](const Request& req, Response& res) { trends(req, res); });
+  server_.Get(R"(/api/runs/([^/]+))", [this](const Request& req, Response& res) { run(req, res); });
+  server_.Get(R"(/api/runs/([^/]+)/curves)",
+              [this](const Request& req, Response& res) { curves(req, res); });
+  server_.Get("/api/events", [this](const Request& req, Response& res) {
+    serve_events(store_, events_, req, res);
+  });
+  server_.Options(R"(/api/.*)", [this](const Request&, Response& res) {
+    res.status = options_.cors_origin.empty() ? 404 : 204;
+  });
+  server_.Get(R"(/.*)", [this](const Request& req, Response& res) {
+    if (req.path.rfind("/api/", 0) == 0 || req.path == "/api")
+      return send_error(res, 404, "no endpoint " + req.path);
+    if (options_.web_root.empty()) return send_error(res, 404, "no dashboard is served (--web)");
+    serve_static(options_.web_root, req, res);
+  });
+  // Unknown mutating paths: a JSON 404 rather than cpp-httplib's bare one.
+  server_.Post(R"(/.*)", [](const Request& req, Response& res) {
+    send_error(res, 404, "no endpoint " + req.path);
+  });
+}
+
+void HttpService::start() {
+  if (thread_.joinable()) return;
+  if (options_.port == 0) {
+    port_ = server_.bind_to_any_port(options_.host);
+  } else {
+    port_ = server_.bind_to_port(options_.host, options_.port) ? options_.port : -1;
+  }
+  if (port_ <= 0)
+    throw std::runtime_error("cannot listen on " + options_.host + ":" +
+                             std::to_string(options_.port) + " (in use, or not an address here)");
+  if (listen_fd_ >= 0) ::listen(listen_fd_, kListenBacklog);
+  thread_ = std::thread([this] { server_.listen_after_bind(); });
+}
+
+void HttpService::stop() {
+  events_.close();
+  server_.stop();
+  if (thread_.joinable()) thread_.join();
+}
+
+std::optional<StudyRecord> HttpService::find_study(const std::string& id_or_name) const {
+  if (id_or_name.empty() || id_or_name.size() > kMaxIdLength) return std::nullopt;
+  return store_.find_study(id_or_name);
+}
+
+void HttpService::submit_study(const Request& req, Response& res) {
+  const ParsedBody body = parse_body(req.body);
+  if (!body.error.empty())
+    return send_error(res, 400, body.error,
+                      json::array({{{"path", ""}, {"reason", body.error}}}));
+  if (!body.value.is_object())
+    return send_error(res, 400, "the body must be a JSON object: a study, or {\"study\", \"tier\"}");
+  json spec = body.value;
+  std::string tier = req.has_param("tier") ? req.get_param_value("tier") : "";
+  if (body.value.contains("study")) {
+    for (const auto& [key, value] : body.value.items()) {
+      if (key != "study" && key != "tier")
+        return send_error(res, 400, "unknown key " + key + " beside \"study\" (only \"tier\")");
+    }
+    spec = body.value["study"];
+    if (body.value.contains("tier")) {
+      if (!body.value["tier"].is_string())
+        return send_error(res, 400, "\"tier\" must be a string");
+      tier = body.value["tier"].get<std::string>();
+    }
+  }
+  const ExpandedStudy study = expand_study(spec, tier);
+  if (!study.ok()) {
+    return send_error(res, 400,
+                      "the study is refused (" + std::to_string(study.errors.size()) +
+                          (study.errors.size() == 1 ? " error" : " errors") +
+                          "); nothing was stored or run",
+                      study_errors_json(study.errors));
+  }
+  const SubmitOutcome outcome = scheduler_.submit(study);
+  json out = {{"study_id", outcome.study_id}, {"submitted", submit_json(outcome)},
+              {"warnings", study_errors_json(study.warnings)}};
+  if (const auto status = store_.study_status(outcome.study_id))
+    out["study"] = study_status_json(*status);
+  json runs = json::array();
+  for (const auto& row : store_.study_runs(outcome.study_id)) runs.push_back(study_run_json(row));
+  out["runs"] = runs;
+  res.set_header("Location", "/api/studies/" + outcome.study_id);
+  send_json(res, outcome.existed ? 200 : 201, out);
+}
+
+void HttpService::study(const Request& req, Response& res) {
+  const auto record = find_study(req.matches[1]);
+  if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
+  const auto status = store_.study_status(record->study_id);
+  if (!status) return send_error(res, 404, "no study " + record->study_id);
+  json out = study_status_json(*status);
+  out["spec"] = record->spec;
+  send_json(res, 200, out);
+}
+
+void HttpService::study_runs(const Request& req, Response& res) {
+  const auto record = find_study(req.matches[1]);
+  if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
+  json runs = json::array();
+  for (const auto& row : store_.study_runs(record->study_id)) runs.push_back(study_run_json(row));
+  send_json(res, 200,
+            {{"study_id", record->study_id},
+             {"parameter_names", record->parameter_names},
+             {"runs", runs}});
+}
+
+void HttpService::cancel_study(const Request& req, Response& res) {
+  const auto record = find_study(req.matches[1]);
+  if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
+  const CancelOutcome out = scheduler_.cancel(record->study_id);
+  json running = json::array();
+  for (const auto& [run_id, attempt] : out.cancelled_running) running.push_back(run_id);
+  send_json(res, 200,
+            {{"study_id", record->study_id},
+             {"cancelled_queued", out.cancelled_queued},
+             {"cancelled_running", running}});
+}
+
+// The hook for the trend checker (orchestrator/trends.h, issue 8): serve_command fills
+// HttpOptions::trends once the checker exists; until then the endpoint says so.
+void HttpService::trends(const Request& req, Response& res) {
+  const auto record = find_study(req.matches[1]);
+  if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
+  if (!options_.trends)
+    return send_error(res, 501, "the trend checker is not built into this service yet");
+  send_json(res, 200, options_.trends(store_, *record));
+}
+
+void HttpService::run(const Request& req, Response& res) {
+  const std::string id = req.matches[1];
+  const auto record = is_hex_id(id) ? store_.run(id) : std::nullopt;
+  if (!record) return send_error(res, 404, "no run " + id.substr(0, kMaxIdLength));
+  send_json(res, 200, run_detail_json(store_, *record));
+}
+
+void HttpService::curves(const Request& req, Response& res) {
+  const std::string id = req.matches[1];
+  const std::string format = req.has_param("format") ? req.get_param_value("format") : "json";
+  if (format != "json" && format != "csv")
+    return send_error(res, 400, "format must be json or csv");
+  if (!is_hex_id(id) || !store_.run(id))
+    return send_error(res, 404, "no run " + id.substr(0, kMaxIdLength));
+  const auto curves = store_.curves(id);
+  if (format == "csv") {
+    res.status = 200;
+    return res.set_content(curves_csv(curves), "text/csv; charset=utf-8");
+  }
+  json out = curves_json(curves);
+  out["run_id"] = id;
+  send_json(res, 200, out);
+}
+
+}  // namespace twinmix::orchestrator

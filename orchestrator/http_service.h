@@ -1,0 +1,82 @@
+// The HTTP service: the JSON API over a Store and its Scheduler, live events, and the dashboard's
+// static files. docs/api.md lists the endpoints. One HttpService per process, beside the one
+// Scheduler; handlers run on the server's thread pool and only call the thread-safe Store and
+// Scheduler methods. A bad request is answered with a JSON error, never an exception.
+#pragma once
+
+#include <httplib.h>
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "orchestrator/http_events.h"
+#include "orchestrator/scheduler.h"
+#include "orchestrator/store.h"
+
+namespace twinmix::orchestrator {
+
+// Evaluates the published trends on a study's results (the trend checker of issue 8).
+using TrendEvaluator =
+    std::function<nlohmann::json(const Store& store, const StudyRecord& study)>;
+
+struct HttpOptions {
+  static constexpr std::size_t kDefaultMaxBodyBytes = 1 << 20;
+  // Enough for a hundred polling clients plus open event streams, each holding a thread while
+  // its connection is kept alive.
+  static constexpr std::size_t kDefaultThreads = 128;
+  static constexpr int kMaxJsonDepth = 64;
+
+  std::string host = "127.0.0.1";
+  int port = 8080;  // 0: any free port (see HttpService::port())
+  std::string token;           // required when host is not loopback
+  std::filesystem::path web_root;  // empty: no dashboard
+  std::string cors_origin;     // empty: no CORS headers
+  std::size_t max_body_bytes = kDefaultMaxBodyBytes;
+  std::size_t threads = kDefaultThreads;
+  TrendEvaluator trends;  // empty: /trends answers 501
+};
+
+class HttpService {
+ public:
+  // Throws std::invalid_argument when the options are unsafe (a non-loopback host without token).
+  HttpService(Store& store, Scheduler& scheduler, HttpOptions options);
+  ~HttpService();  // stop()
+  HttpService(const HttpService&) = delete;
+  HttpService& operator=(const HttpService&) = delete;
+
+  // Binds the socket and starts serving on a thread of its own. Throws std::runtime_error when
+  // the address cannot be bound.
+  void start();
+  // Ends open event streams, stops accepting and waits for the server thread.
+  void stop();
+  int port() const { return port_; }
+  // Feed it from the Scheduler's listener.
+  EventHub& events() { return events_; }
+
+ private:
+  void routes();
+  void submit_study(const httplib::Request& req, httplib::Response& res);
+  void study(const httplib::Request& req, httplib::Response& res);
+  void study_runs(const httplib::Request& req, httplib::Response& res);
+  void cancel_study(const httplib::Request& req, httplib::Response& res);
+  void trends(const httplib::Request& req, httplib::Response& res);
+  void run(const httplib::Request& req, httplib::Response& res);
+  void curves(const httplib::Request& req, httplib::Response& res);
+  std::optional<StudyRecord> find_study(const std::string& id_or_name) const;
+
+  Store& store_;
+  Scheduler& scheduler_;
+  HttpOptions options_;
+  EventHub events_;
+  httplib::Server server_;
+  std::thread thread_;
+  int port_ = 0;
+  int listen_fd_ = -1;
+};
+
+}  // namespace twinmix::orchestrator

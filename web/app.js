@@ -1,0 +1,311 @@
+// The twinmix dashboard: the list of studies and a page per study (runs, <M>(t) curves, trends,
+// error against run time for convergence studies). Live through /api/events (server-sent events)
+// with a slow poll as fallback. No build step and no CDN: uPlot is served from /vendor/.
+'use strict';
+
+const POLL_MS = 5000;       // fallback refresh when the event stream is down
+const DEBOUNCE_MS = 250;    // coalesces bursts of events into one refresh
+const CHART_HEIGHT = 320;
+const PALETTE = ['#3a7bd5', '#d5543a', '#2b9a4a', '#9a3ad5', '#d5a13a', '#3ab8d5', '#7a7a7a',
+                 '#d53a8f', '#5a3ad5', '#8fd53a'];
+
+const view = document.getElementById('view');
+const state = { route: null, timer: null, curves: new Map(), charts: [], token: localStorage.getItem('twinmix-token') || '' };
+
+function esc(text) {
+  return String(text ?? '').replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' }[c]));
+}
+
+function fmt(x, digits = 3) {
+  if (x === null || x === undefined || Number.isNaN(x)) return '';
+  if (typeof x !== 'number') return String(x);
+  return Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-3 && x !== 0) ? x.toExponential(2) : Number(x.toPrecision(digits)).toString();
+}
+
+function seconds(s) {
+  if (s === null || s === undefined) return '';
+  if (s < 60) return `${fmt(s, 3)} s`;
+  if (s < 3600) return `${Math.floor(s / 60)} min ${Math.round(s % 60)} s`;
+  return `${Math.floor(s / 3600)} h ${Math.round((s % 3600) / 60)} min`;
+}
+
+function bar(fraction, status, id) {
+  const pct = Math.max(0, Math.min(1, fraction || 0)) * 100;
+  return `<span class="bar ${esc(status)}" data-progress="${(fraction || 0).toFixed(4)}"${id ? ` data-run="${esc(id)}"` : ''}
+    role="progressbar" aria-valuenow="${pct.toFixed(0)}" aria-valuemin="0" aria-valuemax="100"><span style="width:${pct.toFixed(1)}%"></span></span>
+    <span class="muted">${pct.toFixed(0)}%</span>`;
+}
+
+async function api(path, options = {}) {
+  const headers = Object.assign({}, options.headers || {});
+  if (options.method && options.method !== 'GET' && state.token) headers.Authorization = `Bearer ${state.token}`;
+  const res = await fetch(path, Object.assign({}, options, { headers }));
+  const type = res.headers.get('Content-Type') || '';
+  const body = type.includes('json') ? await res.json() : await res.text();
+  return { status: res.status, body };
+}
+
+function paramText(parameters) {
+  return Object.entries(parameters || {}).map(([k, v]) => `${k.split('.').pop()}=${typeof v === 'object' ? JSON.stringify(v) : v}`).join(' ');
+}
+
+// ---------------------------------------------------------------- studies list
+
+const EXAMPLE = {
+  name: 'kneading-stagger-tiny',
+  description: 'two stagger angles of a coarse kneading block',
+  base: { geometry: { element: 'kneading' }, resolution: { dp_mm: 4.0 },
+          time: { end_s: 1.0, output_every_s: 0.1 }, stability: { max_density_deviation: 0.5 } },
+  axes: { 'geometry.stagger_deg': [30, 60] },
+};
+
+async function renderStudies() {
+  const { body } = await api('/api/studies');
+  if (state.route.name !== 'studies') return;
+  const rows = (body.studies || []).map((s) => `
+    <tr data-study="${esc(s.study_id)}">
+      <td><a href="#/study/${esc(s.study_id)}">${esc(s.name)}</a><div class="muted">${esc(s.study_id)}</div></td>
+      <td>${esc(s.tier || '—')}</td>
+      <td><span class="state ${esc(s.state)}">${esc(s.state)}</span></td>
+      <td>${bar(s.progress, s.state)}</td>
+      <td class="num">${s.counts.completed}/${s.counts.total}${s.counts.failed + s.counts.unstable ? ` <span class="flag">(${s.counts.failed} failed, ${s.counts.unstable} unstable)</span>` : ''}</td>
+      <td>${s.eta_s != null && s.state === 'running' ? seconds(s.eta_s) : ''}</td>
+      <td class="muted">${esc(s.submitted_at)}</td>
+    </tr>`).join('');
+  let list = document.getElementById('studies');
+  if (!list) {
+    view.innerHTML = `
+      <section><h2>Studies</h2><table><thead><tr><th>study</th><th>tier</th><th>state</th><th>progress</th>
+        <th>runs done</th><th>ETA</th><th>submitted</th></tr></thead><tbody id="studies"></tbody></table></section>
+      <section><h2>Submit a study</h2>
+        <p class="muted">A study file (docs/studies.md). The same study submitted again is the same study.</p>
+        <textarea id="spec"></textarea>
+        <p>tier <input id="tier" placeholder="(none)" size="10">
+           token <input id="token" type="password" placeholder="(when the service needs one)" size="24">
+           <button id="submit">Submit</button></p>
+        <div id="submit-result" class="errors"></div></section>`;
+    document.getElementById('spec').value = JSON.stringify(EXAMPLE, null, 2);
+    document.getElementById('token').value = state.token;
+    document.getElementById('submit').addEventListener('click', submitStudy);
+    list = document.getElementById('studies');
+  }
+  list.innerHTML = rows || '<tr><td colspan="7" class="muted">no studies yet</td></tr>';
+}
+
+async function submitStudy() {
+  const out = document.getElementById('submit-result');
+  state.token = document.getElementById('token').value;
+  localStorage.setItem('twinmix-token', state.token);
+  let study;
+  try {
+    study = JSON.parse(document.getElementById('spec').value);
+  } catch (e) {
+    out.textContent = `not JSON: ${e.message}`;
+    return;
+  }
+  const { status, body } = await api('/api/studies', {
+    method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ study, tier: document.getElementById('tier').value }),
+  });
+  if (status === 200 || status === 201) {
+    location.hash = `#/study/${body.study_id}`;
+    return;
+  }
+  const err = body.error || {};
+  out.textContent = `${status}: ${err.message || ''}\n` +
+    (err.details || []).map((d) => `${d.study_path || d.path || ''}${d.scene_path ? ` (scene ${d.scene_path})` : ''}: ${d.reason}`).join('\n');
+}
+
+// ---------------------------------------------------------------- one study
+
+async function renderStudy(id) {
+  const [statusRes, runsRes] = await Promise.all([api(`/api/studies/${encodeURIComponent(id)}`), api(`/api/studies/${encodeURIComponent(id)}/runs`)]);
+  if (state.route.name !== 'study' || state.route.id !== id) return;
+  if (statusRes.status !== 200) {
+    view.innerHTML = `<section><h2>No such study</h2><p>${esc(statusRes.body.error?.message)}</p><a href="#/">all studies</a></section>`;
+    return;
+  }
+  const s = statusRes.body;
+  const runs = runsRes.body.runs || [];
+  const names = runsRes.body.parameter_names || [];
+  if (!document.getElementById('runs')) {
+    view.innerHTML = `
+      <section id="study-head"></section>
+      <section><h2>Runs</h2><table><thead id="runs-head"></thead><tbody id="runs"></tbody></table></section>
+      <section><h2>&lt;M&gt;(t)</h2><div class="charts"><div class="chart" id="chart-one"></div><div class="chart" id="chart-two"></div></div>
+        <p class="muted" id="curves-note"></p></section>
+      <section id="convergence-section" hidden><h2>Error against run time</h2><div class="chart" id="chart-convergence"></div>
+        <p class="muted">RMS difference of &lt;M&gt;(t) (both volumes) from the finest resolution's run, against its wall time.</p></section>
+      <section><h2>Trends</h2><div id="trends" class="muted">…</div></section>`;
+    state.curves.clear();
+    loadTrends(id);
+  }
+  document.getElementById('study-head').innerHTML = `
+    <h2>${esc(s.name)} <span class="state ${esc(s.state)}">${esc(s.state)}</span></h2>
+    <p class="muted">${esc(s.description)}</p>
+    <p>${bar(s.progress, s.state)} ${s.counts.completed} of ${s.counts.total} completed, ${s.counts.running} running, ${s.counts.queued} queued
+      ${s.counts.failed ? `, <span class="flag">${s.counts.failed} failed</span>` : ''}${s.counts.unstable ? `, <span class="flag">${s.counts.unstable} unstable</span>` : ''}
+      ${s.eta_s != null && s.state === 'running' ? ` · ETA ${seconds(s.eta_s)}` : ''}</p>
+    <p class="muted">id ${esc(s.study_id)} · tier ${esc(s.tier || '—')} · model ${esc(s.model_version)} · submitted ${esc(s.submitted_at)}
+      ${s.state === 'running' || s.state === 'queued' ? ' · <button id="cancel">Cancel</button>' : ''} · <a href="#/">all studies</a></p>`;
+  const cancel = document.getElementById('cancel');
+  if (cancel) cancel.addEventListener('click', async () => { await api(`/api/studies/${encodeURIComponent(id)}/cancel`, { method: 'POST' }); refresh(); });
+
+  document.getElementById('runs-head').innerHTML = `<tr><th>#</th>${names.map((n) => `<th>${esc(n)}</th>`).join('')}
+    <th>status</th><th>progress</th><th>sim time</th><th>wall time</th><th>error indicators</th><th>run</th></tr>`;
+  document.getElementById('runs').innerHTML = runs.map((r) => `
+    <tr data-run="${esc(r.run_id)}" data-status="${esc(r.status)}">
+      <td class="num">${r.point}</td>
+      ${names.map((n) => `<td>${esc(JSON.stringify(r.parameters[n]))}</td>`).join('')}
+      <td><span class="state ${esc(r.status)}">${esc(r.status)}</span>${r.attempt > 1 ? ` <span class="muted">attempt ${r.attempt}</span>` : ''}</td>
+      <td>${bar(r.progress, r.status, r.run_id)}</td>
+      <td class="num">${r.sim_time_s != null ? `${fmt(r.sim_time_s)}/${fmt(r.end_time_s)} s` : ''}</td>
+      <td class="num">${seconds(r.wall_seconds ?? r.elapsed_s)}</td>
+      <td class="indicators" data-run="${esc(r.run_id)}">${r.error ? `<span class="flag" title="${esc(r.error)}">⚠ ${esc(r.error.slice(0, 80))}</span>` : ''}
+        ${(r.warnings || []).length ? `<span class="flag" title="${esc(r.warnings.join('\n'))}">${r.warnings.length} warning(s)</span>` : ''}</td>
+      <td><a href="/api/runs/${esc(r.run_id)}" class="muted">${esc(r.run_id.slice(0, 12))}</a></td>
+    </tr>`).join('');
+  await loadCurves(runs, names);
+}
+
+// Curves are fetched once per finished run and kept.
+async function loadCurves(runs, names) {
+  const done = runs.filter((r) => r.status === 'completed' || r.status === 'unstable');
+  await Promise.all(done.filter((r) => !state.curves.has(r.run_id)).map(async (r) => {
+    const { status, body } = await api(`/api/runs/${r.run_id}/curves`);
+    if (status !== 200) return;
+    const details = await api(`/api/runs/${r.run_id}`);
+    state.curves.set(r.run_id, { curves: body, run: r, detail: details.body });
+  }));
+  for (const r of done) {
+    const entry = state.curves.get(r.run_id);
+    const cell = document.querySelector(`td.indicators[data-run="${r.run_id}"]`);
+    if (entry && cell) {
+      const ind = Object.entries(entry.detail.error_indicators || {}).map(([k, v]) => `${esc(k)} ${fmt(v)}`).join(', ');
+      if (ind) cell.insertAdjacentHTML('beforeend', `<span>${ind}</span>`);
+    }
+  }
+  const entries = done.map((r) => state.curves.get(r.run_id)).filter((e) => e && e.curves.t_s && e.curves.t_s.length);
+  const label = (e) => (names.length ? names.map((n) => `${n.split('.').pop()}=${JSON.stringify(e.run.parameters[n])}`).join(' ') : `point ${e.run.point}`);
+  drawCurves('chart-one', 'Volume One (cross-channel)', entries, 'volume_one', label);
+  drawCurves('chart-two', 'Volume Two (axial)', entries, 'volume_two', label);
+  document.getElementById('curves-note').textContent = entries.length
+    ? `${entries.length} run(s) with curves`
+    : (done.length ? 'the finished runs recorded no <M>(t) curves (analysis.mixing off?)' : 'curves appear as runs finish');
+  drawConvergence(names, entries);
+}
+
+function drawCurves(elementId, title, entries, key, label) {
+  const el = document.getElementById(elementId);
+  const signature = `${key}:${entries.map((e) => e.run.run_id).join(',')}:${el.clientWidth}`;
+  if (el.dataset.signature === signature) return;
+  el.dataset.signature = signature;
+  el.innerHTML = '';
+  el.dataset.series = String(entries.length);
+  if (!entries.length) return;
+  // uPlot wants one shared, ascending x; the union of sample times, gaps where a run has none.
+  const times = [...new Set(entries.flatMap((e) => e.curves.t_s))].sort((a, b) => a - b);
+  const data = [times];
+  for (const e of entries) {
+    const at = new Map(e.curves.t_s.map((t, i) => [t, (e.curves[key] || [])[i]]));
+    data.push(times.map((t) => (at.has(t) ? at.get(t) : null)));
+  }
+  const series = [{ label: 't (s)' }].concat(entries.map((e, i) => ({
+    label: label(e), stroke: PALETTE[i % PALETTE.length], width: 2, spanGaps: true })));
+  new uPlot({ title, width: Math.max(320, el.clientWidth || 600), height: CHART_HEIGHT, series,
+    scales: { x: { time: false }, y: { range: [0, 1] } },
+    axes: [{ label: 't (s)' }, { label: '<M>' }] }, data, el);
+}
+
+function drawConvergence(names, entries) {
+  const section = document.getElementById('convergence-section');
+  const key = 'resolution.dp_mm';
+  if (!names.includes(key) || entries.length < 2) { section.hidden = true; return; }
+  section.hidden = false;
+  const finest = entries.reduce((a, b) => (b.run.parameters[key] < a.run.parameters[key] ? b : a));
+  const reference = (vol, t) => {
+    const ts = finest.curves.t_s; const ys = finest.curves[vol] || [];
+    for (let i = 0; i + 1 < ts.length; ++i) {
+      if (t >= ts[i] && t <= ts[i + 1] && ys[i] != null && ys[i + 1] != null) return ys[i] + (ys[i + 1] - ys[i]) * (t - ts[i]) / (ts[i + 1] - ts[i] || 1);
+    }
+    return null;
+  };
+  const points = entries.filter((e) => e !== finest && e.run.wall_seconds).map((e) => {
+    let sum = 0; let n = 0;
+    for (const vol of ['volume_one', 'volume_two']) {
+      e.curves.t_s.forEach((t, i) => { const r = reference(vol, t); const y = (e.curves[vol] || [])[i]; if (r != null && y != null) { sum += (y - r) ** 2; n += 1; } });
+    }
+    return { wall: e.run.wall_seconds, error: n ? Math.sqrt(sum / n) : null, dp: e.run.parameters[key] };
+  }).filter((p) => p.error != null).sort((a, b) => a.wall - b.wall);
+  const el = document.getElementById('chart-convergence');
+  const signature = JSON.stringify(points);
+  if (el.dataset.signature === signature) return;
+  el.dataset.signature = signature;
+  el.innerHTML = '';
+  if (!points.length) return;
+  new uPlot({ title: `RMS <M> difference from dp = ${finest.run.parameters[key]} mm`, width: Math.max(320, el.clientWidth || 600), height: CHART_HEIGHT,
+    series: [{ label: 'wall time (s)' }, { label: 'RMS difference', stroke: PALETTE[1], width: 2, points: { size: 8 } }],
+    scales: { x: { time: false, distr: 3 }, y: { distr: 3 } }, axes: [{ label: 'wall time (s)' }, { label: 'RMS difference of <M>' }] },
+  [points.map((p) => p.wall), points.map((p) => p.error)], el);
+}
+
+async function loadTrends(id) {
+  const el = document.getElementById('trends');
+  const { status, body } = await api(`/api/studies/${encodeURIComponent(id)}/trends`);
+  if (status === 501) { el.textContent = 'The trend checker is not part of this service yet.'; return; }
+  if (status !== 200) { el.textContent = body.error?.message || `error ${status}`; return; }
+  const claims = body.claims || body.trends || [];
+  if (!Array.isArray(claims) || !claims.length) { el.textContent = 'No published claim concerns this study.'; return; }
+  el.classList.remove('muted');
+  el.innerHTML = `<table><thead><tr><th>claim</th><th>figure</th><th>paper</th><th>measured</th><th>verdict</th></tr></thead><tbody>${
+    claims.map((c) => `<tr><td>${esc(c.claim ?? c.id)}</td><td>${esc(c.figure)}</td><td>${esc(c.paper ?? c.expected)}</td>
+      <td>${esc(typeof c.measured === 'object' ? JSON.stringify(c.measured) : c.measured)}</td>
+      <td class="verdict-${esc(String(c.verdict).replace(/\s+/g, '-'))}">${esc(c.verdict)}</td></tr>`).join('')}</tbody></table>`;
+}
+
+// ---------------------------------------------------------------- routing and live updates
+
+function parseRoute() {
+  const m = location.hash.match(/^#\/study\/([^/]+)$/);
+  return m ? { name: 'study', id: decodeURIComponent(m[1]) } : { name: 'studies' };
+}
+
+let refreshing = false;
+let again = false;
+async function refresh() {
+  if (refreshing) { again = true; return; }
+  refreshing = true;
+  try {
+    if (state.route.name === 'study') await renderStudy(state.route.id); else await renderStudies();
+  } catch (e) {
+    console.error(e);
+  } finally {
+    refreshing = false;
+    if (again) { again = false; scheduleRefresh(); }
+  }
+}
+
+function scheduleRefresh() {
+  clearTimeout(state.timer);
+  state.timer = setTimeout(refresh, DEBOUNCE_MS);
+}
+
+function route() {
+  state.route = parseRoute();
+  view.innerHTML = '';
+  refresh();
+}
+
+function connect() {
+  const live = document.getElementById('live');
+  const source = new EventSource('/api/events');
+  source.onopen = () => { live.textContent = 'live'; live.classList.add('on'); };
+  source.onerror = () => { live.textContent = 'reconnecting'; live.classList.remove('on'); };
+  source.addEventListener('event', scheduleRefresh);
+  source.addEventListener('progress', scheduleRefresh);
+}
+
+window.addEventListener('hashchange', route);
+setInterval(refresh, POLL_MS);
+route();
+connect();
