@@ -15,7 +15,8 @@ Impeller make_impeller(const scene::Scene& s, const Barrel& barrel, int index) {
   const scene::GeometryParams& g = s.geometry;
   return Impeller(BooyProfile(g.tip_radius_mm * kMm, g.root_radius_mm * kMm),
                   AxialLayout(section_specs(g)), barrel.bore_centre(index),
-                  index == 0 ? 0.0 : kSecondImpellerOffset_rad, s.drive.omega_rad_s);
+                  index == 0 ? 0.0 : kSecondImpellerOffset_rad, s.drive.omega_rad_s,
+                  s.drive.spin_up_s);
 }
 
 }  // namespace

@@ -4,19 +4,28 @@
 #include <cmath>
 
 #include "solver/geometry/sweep_distance.h"
+#include "solver/sph/rigid_motion.h"
 
 namespace twinmix::geometry {
 
 Impeller::Impeller(BooyProfile profile, AxialLayout layout, Vec2 axis_m, double phase_offset_rad,
-                   double omega_rad_s)
+                   double omega_rad_s, double spin_up_s)
     : profile_(std::move(profile)),
       layout_(std::move(layout)),
       axis_(std::move(axis_m)),
       phase_offset_rad_(phase_offset_rad),
-      omega_rad_s_(omega_rad_s) {}
+      omega_rad_s_(omega_rad_s),
+      spin_up_s_(spin_up_s) {}
+
+double Impeller::turn_angle_rad(double t_s) const {
+  sph::RigidMotion motion;
+  motion.omega_rad_s = omega_rad_s_;
+  motion.spin_up_s = spin_up_s_;
+  return motion.angle_at(t_s);
+}
 
 double Impeller::slice_angle_rad(double z_m, double t_s) const {
-  return layout_.phase(z_m) + phase_offset_rad_ + omega_rad_s_ * t_s;
+  return layout_.phase(z_m) + phase_offset_rad_ + turn_angle_rad(t_s);
 }
 
 double Impeller::slice_signed_distance(const Vec2& p, double z_m, double t_s) const {
@@ -36,7 +45,7 @@ double Impeller::signed_distance(const Eigen::Vector3d& p, double t_s, double ca
   double best = std::abs(d0);
   const double window = std::min(best, cap_m);
   const double L = layout_.length_m();
-  const double turn = phase_offset_rad_ + omega_rad_s_ * t_s;
+  const double turn = phase_offset_rad_ + turn_angle_rad(t_s);
   const auto first_image = static_cast<long>(std::floor((z - window) / L));
   const auto last_image = static_cast<long>(std::floor((z + window) / L));
   for (long image = first_image; image <= last_image; ++image) {

@@ -14,13 +14,15 @@ class Impeller {
  public:
   // phase_offset_rad turns the whole impeller (pi/2 for the second screw).
   Impeller(BooyProfile profile, AxialLayout layout, Vec2 axis_m, double phase_offset_rad,
-           double omega_rad_s);
+           double omega_rad_s, double spin_up_s = 0);
 
   const BooyProfile& profile() const { return profile_; }
   const AxialLayout& layout() const { return layout_; }
   const Vec2& axis() const { return axis_; }
   double phase_offset_rad() const { return phase_offset_rad_; }
   double omega_rad_s() const { return omega_rad_s_; }
+  // The rotation angle at time t, with the spin-up of sph::RigidMotion.
+  double turn_angle_rad(double t_s) const;
 
   // Angle of the tips of the cross-section at height z and time t.
   double slice_angle_rad(double z_m, double t_s) const;
@@ -37,6 +39,7 @@ class Impeller {
   Vec2 axis_;
   double phase_offset_rad_;
   double omega_rad_s_;
+  double spin_up_s_;
 };
 
 }  // namespace twinmix::geometry
