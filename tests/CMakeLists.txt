@@ -17,3 +17,13 @@ twinmix_test_binary(validation twinmix_validation)
 twinmix_test_binary(geometry twinmix_geometry twinmix_io)
 twinmix_test_binary(analysis twinmix_analysis)
 twinmix_test_binary(orchestrator twinmix_orchestrator)
+
+# The dashboard end to end in headless Chromium (tests/e2e/dashboard.mjs); skipped (exit 77) when
+# chromium or the npm packages of web/ are missing.
+find_program(TWINMIX_NODE node)
+if(TWINMIX_NODE)
+  add_test(NAME e2e_dashboard
+           COMMAND ${TWINMIX_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/dashboard.mjs
+                   $<TARGET_FILE:twinmix> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(e2e_dashboard PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 240)
+endif()

@@ -1,0 +1,128 @@
+// End-to-end test of the dashboard in headless Chromium (Debian's /usr/bin/chromium, driven by
+// playwright-core from web/node_modules): starts `twinmix serve` on a free loopback port with a
+// fresh database, loads the dashboard, submits a tiny kneading study through its form, and
+// checks that the run's progress bar moves and that its <M>(t) curves appear in both charts.
+//
+// usage: node tests/e2e/dashboard.mjs TWINMIX_BINARY SOURCE_DIR
+// Exits 77 (CTest: skipped) when chromium or playwright-core is missing, saying which.
+import { spawn } from 'node:child_process';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+
+const SKIP = 77;
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const TIMEOUT_MS = 180000;
+const [twinmix, sourceDir] = process.argv.slice(2);
+if (!twinmix || !sourceDir) {
+  console.error('usage: node dashboard.mjs TWINMIX_BINARY SOURCE_DIR');
+  process.exit(2);
+}
+if (!existsSync(CHROMIUM)) {
+  console.log(`SKIPPED: ${CHROMIUM} is missing (bash scripts/setup.sh installs Debian's chromium)`);
+  process.exit(SKIP);
+}
+let chromium;
+try {
+  chromium = createRequire(path.join(sourceDir, 'web', 'package.json'))('playwright-core').chromium;
+} catch (e) {
+  console.log(`SKIPPED: playwright-core is not installed in web/node_modules (bash scripts/setup.sh): ${e.message}`);
+  process.exit(SKIP);
+}
+
+const study = {
+  name: 'e2e-kneading',
+  description: 'a coarse kneading block for the end-to-end test',
+  base: { geometry: { element: 'kneading' }, resolution: { dp_mm: 4.0 },
+          time: { end_s: 1.0, output_every_s: 0.1 }, stability: { max_density_deviation: 0.5 } },
+  axes: { 'geometry.stagger_deg': [60] },
+};
+
+const work = mkdtempSync(path.join(tmpdir(), 'twinmix-e2e-'));
+const server = spawn(twinmix, ['serve', '--db', path.join(work, 'e2e.db'), '--port', '0', '--workers', '1',
+                               '--web', path.join(sourceDir, 'web')], { stdio: ['ignore', 'pipe', 'pipe'] });
+let serverLog = '';
+server.stderr.on('data', (d) => { serverLog += d; });
+let browser;
+
+function fail(message) {
+  console.error(`FAILED: ${message}\n--- twinmix serve stderr ---\n${serverLog}`);
+  process.exitCode = 1;
+}
+
+async function cleanup() {
+  if (browser) await browser.close().catch(() => {});
+  server.kill('SIGTERM');
+  await new Promise((resolve) => { if (server.exitCode !== null) resolve(); else server.on('exit', resolve); });
+  rmSync(work, { recursive: true, force: true });
+}
+
+const timer = setTimeout(() => { fail(`timed out after ${TIMEOUT_MS / 1000} s`); cleanup().then(() => process.exit(1)); }, TIMEOUT_MS);
+
+try {
+  const url = await new Promise((resolve, reject) => {
+    let out = '';
+    server.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/(http:\/\/127\.0\.0\.1:\d+\/)/);
+      if (m) resolve(m[1]);
+    });
+    server.on('exit', (code) => reject(new Error(`twinmix serve exited with ${code}`)));
+  });
+  const started = Date.now();
+  // A fresh profile in the test's own folder (playwright passes it as --user-data-dir).
+  browser = await chromium.launchPersistentContext(path.join(work, 'chromium-profile'), {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+           '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+  const page = await browser.newPage();
+  const pageErrors = [];
+  page.on('pageerror', (e) => pageErrors.push(String(e)));
+  page.on('requestfailed', (r) => { if (!r.url().includes('/api/events')) pageErrors.push(`request failed: ${r.url()}`); });
+  await page.goto(url);
+  await page.waitForSelector('#spec');
+  if (!(await page.evaluate(() => typeof window.uPlot === 'function'))) throw new Error('uPlot did not load from /vendor/');
+  await page.fill('#spec', JSON.stringify(study));
+  await page.click('#submit');
+  await page.waitForFunction(() => location.hash.startsWith('#/study/'), null, { timeout: 10000 });
+  await page.waitForSelector('.bar[data-run]', { timeout: 10000 });
+
+  // Sample the run's progress bar until the run is done; it must show values between 0 and 1.
+  const seen = new Set();
+  for (;;) {
+    const { progress, status } = await page.evaluate(() => {
+      const bar = document.querySelector('.bar[data-run]');
+      const row = bar && bar.closest('tr');
+      return { progress: bar ? Number(bar.dataset.progress) : NaN, status: row ? row.dataset.status : '' };
+    });
+    if (!Number.isNaN(progress)) seen.add(progress);
+    if (['completed', 'unstable', 'failed', 'cancelled'].includes(status)) {
+      if (status !== 'completed') throw new Error(`the run ended ${status}`);
+      break;
+    }
+    await page.waitForTimeout(100);
+  }
+  const intermediate = [...seen].filter((v) => v > 0 && v < 1);
+  console.log(`progress values seen: ${[...seen].sort().join(', ')}`);
+  if (intermediate.length === 0) throw new Error('the progress bar never showed a value between 0 and 1');
+  if (!seen.has(1)) {
+    await page.waitForFunction(() => Number(document.querySelector('.bar[data-run]').dataset.progress) === 1, null, { timeout: 10000 });
+  }
+  // Both <M>(t) charts draw the run's curve.
+  await page.waitForFunction(() => ['chart-one', 'chart-two'].every((id) => {
+    const el = document.getElementById(id);
+    return el && el.dataset.series === '1' && el.querySelector('canvas');
+  }), null, { timeout: 15000 });
+  const legend = await page.textContent('#chart-one');
+  if (!legend.includes('stagger_deg=60')) throw new Error(`the legend does not name the parameter: ${legend}`);
+  if (pageErrors.length) throw new Error(`errors in the page: ${pageErrors.join('; ')}`);
+  console.log(`PASSED in ${((Date.now() - started) / 1000).toFixed(1)} s (browser start to curves)`);
+} catch (e) {
+  fail(e.stack || String(e));
+} finally {
+  clearTimeout(timer);
+  await cleanup();
+}
