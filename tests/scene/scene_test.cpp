@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "solver/scene/parameter.h"
 
 using namespace twinmix::scene;
@@ -57,4 +60,13 @@ TEST(Scene, SectionsAreChecked) {
 TEST(Scene, MarkdownTableListsEveryParameter) {
   const std::string md = parameters_markdown();
   for (const auto& p : parameters()) EXPECT_NE(md.find("`" + p.path + "`"), std::string::npos);
+}
+
+TEST(Scene, DocsTableIsCurrent) {
+  // docs/scene.md embeds parameters_markdown(); regenerate it with `twinmix scene --doc`.
+  std::ifstream in(std::string(TWINMIX_SOURCE_DIR) + "/docs/scene.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find(parameters_markdown()), std::string::npos)
+      << "docs/scene.md is out of date: regenerate the table with `twinmix scene --doc`";
 }
