@@ -14,6 +14,7 @@ int run_command(const Args& args);       // run_command.cpp
 int geometry_command(const Args& args);  // geometry_command.cpp
 int study_command(const Args& args);     // study_command.cpp
 int export_command(const Args& args);    // export_command.cpp
+int trends_command(const Args& args);    // trends_command.cpp
 int serve_command(const Args& args);     // serve_command.cpp
 
 // Small argument helpers shared by the commands.

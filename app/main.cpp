@@ -21,6 +21,8 @@ commands:
   study explain RUN_ID --db FILE
                           what went into a run id
   export --db FILE --study ID --format csv|json
+  trends --db FILE [--tier T] [--json]
+                          the paper's published trends, claim by claim, on the stored results
   serve --db FILE [--host H] [--port P] [--workers N] [--token T] [--web DIR]
                           the HTTP API and dashboard, with local workers
   scene --doc             the scene parameter table (Markdown)
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
       {"geometry", geometry_command},
       {"study", study_command},
       {"export", export_command},
+      {"trends", trends_command},
       {"serve", serve_command},
   };
   if (argc < 2 || commands.find(argv[1]) == commands.end()) {

@@ -18,6 +18,16 @@ twinmix_test_binary(geometry twinmix_geometry twinmix_io)
 twinmix_test_binary(analysis twinmix_analysis)
 twinmix_test_binary(orchestrator twinmix_orchestrator)
 
+# The smoke tier of shipped studies through the real solver (minutes on 2 cores): labelled slow,
+# so the sanitizer pass (scripts/test.sh) leaves it out; the Release pass runs it.
+file(GLOB studies_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studies/*_test.cpp)
+add_executable(studies_tests ${studies_test_sources})
+target_link_libraries(studies_tests PRIVATE twinmix_orchestrator GTest::gtest_main)
+target_compile_definitions(studies_tests PRIVATE TWINMIX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           TWINMIX_BINARY="$<TARGET_FILE:twinmix>")
+add_dependencies(studies_tests twinmix)
+gtest_discover_tests(studies_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "studies;slow" TIMEOUT 1200)
+
 # The dashboard end to end in headless Chromium (tests/e2e/dashboard.mjs); skipped (exit 77) when
 # chromium or the npm packages of web/ are missing.
 find_program(TWINMIX_NODE node)

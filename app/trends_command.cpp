@@ -1,0 +1,73 @@
+// twinmix trends: the paper's published trends checked claim by claim on a store's results
+// (orchestrator/trends.h, docs/trends.md).
+#include <iomanip>
+#include <iostream>
+
+#include "app/commands.h"
+#include "orchestrator/store.h"
+#include "orchestrator/trends.h"
+
+namespace twinmix::app {
+
+namespace {
+
+void print_table(const nlohmann::json& report, const nlohmann::json& convergence) {
+  std::cout << "trends at tier " << report["tier"].get<std::string>() << "\n\n";
+  std::cout << "| claim | figure | paper | tolerance | measured | verdict |\n"
+            << "|---|---|---|---|---|---|\n";
+  for (const auto& row : report["claims"]) {
+    std::string measured = row["summary"].get<std::string>();
+    const std::string note = row["note"].get<std::string>();
+    if (!note.empty()) measured += (measured.empty() ? "" : " ") + ("(" + note + ")");
+    std::cout << "| " << row["claim"].get<std::string>() << " | " << row["figure"].get<std::string>()
+              << " | " << row["paper"].get<std::string>() << " | "
+              << row["tolerance"].get<std::string>() << " | " << measured << " | "
+              << row["verdict"].get<std::string>() << " |\n";
+  }
+  const auto& c = report["counts"];
+  std::cout << "\n" << c["holds"] << " hold, " << c["fails"] << " fail, " << c["inconclusive"]
+            << " inconclusive, " << c["not run"] << " not run\n";
+  if (!report["study_wall_seconds"].empty()) {
+    std::cout << "\nrun time per study (sum of its runs' wall seconds):";
+    for (const auto& [name, seconds] : report["study_wall_seconds"].items()) {
+      std::cout << " " << name << " " << std::fixed << std::setprecision(0)
+                << seconds.get<double>() << " s;";
+    }
+    std::cout << "\n";
+  }
+  if (!convergence["rows"].empty()) {
+    std::cout << "\nconvergence (max |<M>(t) - <M>_finest(t)|, finest dp "
+              << convergence["reference_dp_mm"].dump() << " mm):\n"
+              << "| dp mm | status | particles | wall s | V1 | V2 |\n|---|---|---|---|---|---|\n";
+    for (const auto& row : convergence["rows"]) {
+      std::cout << "| " << row["dp_mm"].dump() << " | " << row["status"].get<std::string>()
+                << " | " << row["particles"].dump() << " | " << row["wall_seconds"].dump()
+                << " | " << row["max_abs_diff_one"].dump() << " | "
+                << row["max_abs_diff_two"].dump() << " |\n";
+    }
+  }
+}
+
+}  // namespace
+
+int trends_command(const Args& args) {
+  namespace orc = twinmix::orchestrator;
+  const std::string db = flag_value(args, "--db", "");
+  const std::string tier = flag_value(args, "--tier", "smoke");
+  if (db.empty()) {
+    std::cerr << "usage: twinmix trends --db FILE [--tier T] [--json]\n";
+    return 2;
+  }
+  const orc::Store store(db, orc::Store::Access::ReadOnly);
+  nlohmann::json report = orc::evaluate_trends(store, tier);
+  const nlohmann::json convergence = orc::evaluate_convergence(store, tier);
+  if (has_flag(args, "--json")) {
+    report["convergence"] = convergence;
+    std::cout << report.dump(2) << "\n";
+  } else {
+    print_table(report, convergence);
+  }
+  return 0;
+}
+
+}  // namespace twinmix::app

@@ -1,0 +1,34 @@
+// The paper's published trends (Robinson & Cleary, sections 4-7) checked against the results in a
+// store: each claim names its figure, what the paper says, the numbers measured on the studies of
+// studies/fig*.json at one tier, and a verdict. docs/trends.md gives every claim's tolerance and
+// why. The checker only reads the store; it never runs anything.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "orchestrator/store.h"
+
+namespace twinmix::orchestrator {
+
+// Verdicts. "inconclusive": the runs exist but cannot decide (e.g. <M> never reached the threshold
+// the claim is about within the tier's simulated time); "not run": a study or run is missing,
+// unfinished, failed or unstable.
+inline constexpr const char* kVerdictHolds = "holds";
+inline constexpr const char* kVerdictFails = "fails";
+inline constexpr const char* kVerdictInconclusive = "inconclusive";
+inline constexpr const char* kVerdictNotRun = "not run";
+
+// {"tier": T, "claims": [{"id", "claim", "figure", "study", "paper", "tolerance", "measured"
+// (object of numbers), "summary" (the numbers as text), "verdict", "note"}, ...],
+//  "counts": {"holds": n, ...}}. Uses the latest study of each name submitted at `tier`.
+nlohmann::json evaluate_trends(const Store& store, const std::string& tier);
+
+// The convergence study at `tier`: for each resolution, the largest |<M>(t) - <M>_finest(t)| over
+// the common samples of both volumes, against the run's wall time.
+// {"tier", "study", "reference_dp_mm", "rows": [{"dp_mm", "status", "wall_seconds",
+//  "particles", "max_abs_diff_one", "max_abs_diff_two", "samples"}]}; "rows" is empty when the
+// study was not run.
+nlohmann::json evaluate_convergence(const Store& store, const std::string& tier);
+
+}  // namespace twinmix::orchestrator

@@ -1,0 +1,35 @@
+// The claims of the paper that the trend checker evaluates (trends.h), one per row of its table.
+// Each names the study it reads; its tolerance is stated in words here and argued in
+// docs/trends.md.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "orchestrator/trends_data.h"
+
+namespace twinmix::orchestrator::trends {
+
+using Studies = std::map<std::string, StudyData>;  // by study name
+
+struct Outcome {
+  std::string verdict;
+  nlohmann::json measured = nlohmann::json::object();
+  std::string summary;  // the measured numbers, as a reader wants them in a table
+  std::string note;     // why not run / inconclusive, or what was compared
+};
+
+struct Claim {
+  std::string id, claim, figure;
+  std::vector<std::string> studies;  // the studies it reads
+  std::string paper, tolerance;
+  std::function<Outcome(const Studies&)> evaluate;
+};
+
+const std::vector<std::string>& study_names();  // every study a claim reads
+const std::vector<Claim>& claims();
+
+}  // namespace twinmix::orchestrator::trends
