@@ -13,8 +13,11 @@ ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
 if [ "${TWINMIX_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWINMIX_SANITIZE=ON
   cmake --build build-asan -j"$jobs"
-  # The validation flows and end-to-end tests run in the Release build above; under the
-  # sanitizers they would take ten times as long and check no additional code.
+  # The validation flows, the end-to-end tests and the tests that drive whole SPH runs through
+  # real child processes (study and serve commands, the conveying run) run in the Release build
+  # above; under the sanitizers they take several times as long and reach no code that the unit
+  # tests below do not already exercise.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -LE "validation|e2e|slow"
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -LE "validation|e2e|slow" \
+      -E "StudyCommand|ServeCommand|Conveying"
 fi
