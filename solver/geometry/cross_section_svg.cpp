@@ -64,7 +64,6 @@ std::string cross_section_svg(const ExtruderGeometry& g, double z_m, double angl
   const double y0 = -Rb - kMargin_mm, y1 = Rb + kMargin_mm;
   const double width = x1 - x0, height = (y1 - y0) + kTitleBand_mm + kLegendBand_mm;
   const double z = g.layout().wrap_z(z_m);
-  const double t_equivalent = g.omega_rad_s() != 0 ? angle_rad / g.omega_rad_s() : 0;
   std::ostringstream svg;
   // Outer coordinates: x in mm, y in mm downwards from the top of the title band.
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << num(x0) << " 0 " << num(width)
@@ -80,15 +79,15 @@ std::string cross_section_svg(const ExtruderGeometry& g, double z_m, double angl
   };
   text(5.5, 3.1,
        "z = " + fig(z / kMm) + " mm: " + element + " (section " +
-           std::to_string(piece.section + 1) + "), turned " + fig(angle_rad / kDeg) +
-           " deg (t = " + fig(t_equivalent) + " s)");
+           std::to_string(piece.section + 1) + "), impellers turned " + fig(angle_rad / kDeg) +
+           " deg from t = 0");
   text(10, 2.5,
        "R_t " + fig(g.profile().tip_radius_m() / kMm) + ", R_s " +
            fig(g.profile().root_radius_m() / kMm) + ", R_b " + fig(Rb) + ", C " + fig(2 * half_c) +
            ", g " + fig(g.gap_m() / kMm) + " mm; tip angle " +
            fig(g.profile().tip_angle_rad() / kDeg) + " deg");
-  const double left_tips = wrap_angle(g.impeller(0).slice_angle_rad(z, t_equivalent)) / kDeg;
-  const double right_tips = wrap_angle(g.impeller(1).slice_angle_rad(z, t_equivalent)) / kDeg;
+  const double left_tips = wrap_angle(g.impeller(0).slice_angle_rad(z, 0) + angle_rad) / kDeg;
+  const double right_tips = wrap_angle(g.impeller(1).slice_angle_rad(z, 0) + angle_rad) / kDeg;
   text(14, 2.5,
        "tips of the left impeller at " + fig(left_tips) + " deg, of the right at " +
            fig(right_tips) + " deg from +x; seen from +z");
@@ -108,7 +107,7 @@ std::string cross_section_svg(const ExtruderGeometry& g, double z_m, double angl
       << "\" clip-path=\"url(#below-level)\"/>\n";
   for (int i = 0; i < 2; ++i) {
     const Impeller& imp = g.impeller(i);
-    const double phi = imp.slice_angle_rad(z, t_equivalent);
+    const double phi = imp.slice_angle_rad(z, 0) + angle_rad;
     svg << "<path d=\"" << arc_path(placed_arcs(imp.profile(), phi, imp.axis())) << "\" fill=\""
         << kImpellerColour << "\" stroke=\"" << kInkColour << "\" stroke-width=\"0.3\"/>\n";
     const Vec2 a = imp.axis() / kMm;

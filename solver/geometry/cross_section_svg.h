@@ -10,8 +10,8 @@
 
 namespace twinmix::geometry {
 
-// angle_rad: how far both impellers have turned from t = 0 (omega t). fill_level_m: the free
-// surface (+infinity when full). particles: drawn when non-null and angle_rad is 0.
+// angle_rad: how far both impellers have turned from their positions at t = 0. fill_level_m: the
+// free surface (+infinity when full). particles: drawn when non-null and angle_rad is 0.
 std::string cross_section_svg(const ExtruderGeometry& geometry, double z_m, double angle_rad,
                               double fill_level_m, const ExtruderParticles* particles);
 

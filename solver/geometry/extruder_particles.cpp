@@ -217,12 +217,7 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
   s.domain.hi = {0, 0, L};
   s.domain.periodic = {false, false, true};
   s.bodies.resize(kBodyCount);
-  for (int i = 0; i < 2; ++i) {
-    sph::RigidMotion& body = s.bodies[kLeftImpellerBody + i];
-    body.axis_point = Eigen::Vector3d(g.impeller(i).axis().x(), g.impeller(i).axis().y(), 0);
-    body.omega_rad_s = g.omega_rad_s();
-    body.spin_up_s = scene.drive.spin_up_s;
-  }
+  for (int i = 0; i < 2; ++i) s.bodies[kLeftImpellerBody + i] = g.impeller(i).motion();
   const double gravity = scene.fluid.gravity_m_s2;
   s.body_force_m_s2 = partial ? Eigen::Vector3d(0, -gravity, 0) : Eigen::Vector3d::Zero();
   s.max_speed_m_s =

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "solver/geometry/sweep_distance.h"
-#include "solver/sph/rigid_motion.h"
 
 namespace twinmix::geometry {
 
@@ -13,15 +12,11 @@ Impeller::Impeller(BooyProfile profile, AxialLayout layout, Vec2 axis_m, double 
     : profile_(std::move(profile)),
       layout_(std::move(layout)),
       axis_(std::move(axis_m)),
-      phase_offset_rad_(phase_offset_rad),
-      omega_rad_s_(omega_rad_s),
-      spin_up_s_(spin_up_s) {}
-
-double Impeller::turn_angle_rad(double t_s) const {
-  sph::RigidMotion motion;
-  motion.omega_rad_s = omega_rad_s_;
-  motion.spin_up_s = spin_up_s_;
-  return motion.angle_at(t_s);
+      phase_offset_rad_(phase_offset_rad) {
+  motion_.axis_point = Eigen::Vector3d(axis_.x(), axis_.y(), 0);
+  motion_.axis = Eigen::Vector3d::UnitZ();
+  motion_.omega_rad_s = omega_rad_s;
+  motion_.spin_up_s = spin_up_s;
 }
 
 double Impeller::slice_angle_rad(double z_m, double t_s) const {

@@ -7,6 +7,7 @@
 
 #include "solver/geometry/axial_layout.h"
 #include "solver/geometry/booy_profile.h"
+#include "solver/sph/rigid_motion.h"
 
 namespace twinmix::geometry {
 
@@ -20,9 +21,12 @@ class Impeller {
   const AxialLayout& layout() const { return layout_; }
   const Vec2& axis() const { return axis_; }
   double phase_offset_rad() const { return phase_offset_rad_; }
-  double omega_rad_s() const { return omega_rad_s_; }
-  // The rotation angle at time t, with the spin-up of sph::RigidMotion.
-  double turn_angle_rad(double t_s) const;
+  double omega_rad_s() const { return motion_.omega_rad_s; }
+  // The rigid motion of its wall particles (about the axis, at omega after the spin-up): the one
+  // definition of how far the impeller has turned.
+  const sph::RigidMotion& motion() const { return motion_; }
+  // The rotation angle at time t.
+  double turn_angle_rad(double t_s) const { return motion_.angle_at(t_s); }
 
   // Angle of the tips of the cross-section at height z and time t.
   double slice_angle_rad(double z_m, double t_s) const;
@@ -38,8 +42,7 @@ class Impeller {
   AxialLayout layout_;
   Vec2 axis_;
   double phase_offset_rad_;
-  double omega_rad_s_;
-  double spin_up_s_;
+  sph::RigidMotion motion_;
 };
 
 }  // namespace twinmix::geometry

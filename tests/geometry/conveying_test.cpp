@@ -13,9 +13,11 @@
 namespace twinmix::geometry {
 namespace {
 
-// dp = 3 mm (the gaps of 1.5 mm hold no particle, so the screws act as a closed pump); 1 s is a
-// sixth of a turn, long enough for the mean axial flow to settle (about 0.5 s).
+// dp = 3 mm (the gaps of 1.5 mm hold no particle, so the screws act as a closed pump). The
+// impellers reach omega after a spin-up of 0.5 s; at 1 s (0.75 rad turned in all) the mean
+// axial flow has settled.
 constexpr double kDp_mm = 3;
+constexpr double kSpinUp_s = 0.5;
 constexpr double kEnd_s = 1.0;
 // The flights' pattern moves along z at omega lead / (2 pi): 7.96 mm/s for the paper's screw.
 constexpr double kPatternSpeed_m_s = 1.0 * 0.050 / (2 * M_PI);
@@ -24,6 +26,7 @@ double mean_axial_velocity_after_run(const std::string& handedness) {
   const scene::Scene s =
       testing::resolved({{"geometry", {{"element", "screw"}, {"handedness", handedness}}},
                          {"resolution", {{"dp_mm", kDp_mm}}},
+                         {"drive", {{"spin_up_s", kSpinUp_s}}},
                          {"wall", {{"model", "adami"}}}});
   sph::Simulation sim(s, build_extruder(s));
   while (sim.time() < kEnd_s) sim.step(kEnd_s);

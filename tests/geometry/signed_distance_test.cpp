@@ -141,16 +141,17 @@ TEST(ImpellerSignedDistance, CombinedImpellerAtAScrewKneadingJoin) {
   }
 }
 
+// At time t the impeller stands turned by its motion's angle (the spin-up of sph::RigidMotion).
 TEST(ImpellerSignedDistance, TurnsRigidlyWithTheImpeller) {
   const ExtruderGeometry g(paper("screw", 1.5));
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(-1, 1), uz(0, g.length_m());
-  const double t = 1.3, omega = g.omega_rad_s();
+  const double t = 1.3;  // after the default spin-up of 1 s
   for (int i = 0; i < 2; ++i) {
     const Impeller& imp = g.impeller(i);
     for (int n = 0; n < 50; ++n) {
       const Eigen::Vector3d p(imp.axis().x() + 27 * kMm * u(rng), 27 * kMm * u(rng), uz(rng));
-      const Vec2 back = imp.axis() + rotate(Vec2(p.x(), p.y()) - imp.axis(), -omega * t);
+      const Vec2 back = imp.axis() + rotate(Vec2(p.x(), p.y()) - imp.axis(), -imp.turn_angle_rad(t));
       EXPECT_NEAR(imp.signed_distance(p, t), imp.signed_distance({back.x(), back.y(), p.z()}, 0),
                   1e-12);
     }
