@@ -73,10 +73,17 @@ HttpService::HttpService(Store& store, Scheduler& scheduler, HttpOptions options
                                 " (not loopback) requires --token: every mutating request must "
                                 "then carry Authorization: Bearer <token>");
   if (options_.threads == 0) throw std::invalid_argument("the server needs at least one thread");
+  for (std::size_t i = 0; i < options_.read_connections; ++i)
+    readers_.push_back(std::make_unique<Store>(store_.path(), Store::Access::ReadOnly));
   routes();
 }
 
 HttpService::~HttpService() { stop(); }
+
+const Store& HttpService::reader() const {
+  if (readers_.empty()) return store_;
+  return *readers_[next_reader_.fetch_add(1, std::memory_order_relaxed) % readers_.size()];
+}
 
 void HttpService::routes() {
   const std::size_t threads = options_.threads;
@@ -118,11 +125,11 @@ void HttpService::routes() {
   });
 
   server_.Get("/api/health", [this](const Request&, Response& res) {
-    send_json(res, 200, {{"status", "ok"}, {"schema_version", store_.schema_version()}});
+    send_json(res, 200, {{"status", "ok"}, {"schema_version", reader().schema_version()}});
   });
   server_.Get("/api/studies", [this](const Request&, Response& res) {
     json list = json::array();
-    for (const auto& s : store_.studies()) list.push_back(study_status_json(s));
+    for (const auto& s : reader().studies()) list.push_back(study_status_json(s));
     send_json(res, 200, {{"studies", list}});
   });
   server_.Post("/api/studies",
@@ -139,7 +146,7 @@ void HttpService::routes() {
   server_.Get(R"(/api/runs/([^/]+)/curves)",
               [this](const Request& req, Response& res) { curves(req, res); });
   server_.Get("/api/events", [this](const Request& req, Response& res) {
-    serve_events(store_, events_, req, res);
+    serve_events(reader(), events_, req, res);
   });
   server_.Options(R"(/api/.*)", [this](const Request&, Response& res) {
     res.status = options_.cors_origin.empty() ? 404 : 204;
@@ -178,7 +185,7 @@ void HttpService::stop() {
 
 std::optional<StudyRecord> HttpService::find_study(const std::string& id_or_name) const {
   if (id_or_name.empty() || id_or_name.size() > kMaxIdLength) return std::nullopt;
-  return store_.find_study(id_or_name);
+  return reader().find_study(id_or_name);
 }
 
 void HttpService::submit_study(const Request& req, Response& res) {
@@ -225,7 +232,7 @@ void HttpService::submit_study(const Request& req, Response& res) {
 void HttpService::study(const Request& req, Response& res) {
   const auto record = find_study(req.matches[1]);
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
-  const auto status = store_.study_status(record->study_id);
+  const auto status = reader().study_status(record->study_id);
   if (!status) return send_error(res, 404, "no study " + record->study_id);
   json out = study_status_json(*status);
   out["spec"] = record->spec;
@@ -236,7 +243,7 @@ void HttpService::study_runs(const Request& req, Response& res) {
   const auto record = find_study(req.matches[1]);
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
   json runs = json::array();
-  for (const auto& row : store_.study_runs(record->study_id)) runs.push_back(study_run_json(row));
+  for (const auto& row : reader().study_runs(record->study_id)) runs.push_back(study_run_json(row));
   send_json(res, 200,
             {{"study_id", record->study_id},
              {"parameter_names", record->parameter_names},
@@ -262,14 +269,14 @@ void HttpService::trends(const Request& req, Response& res) {
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
   if (!options_.trends)
     return send_error(res, 501, "the trend checker is not built into this service yet");
-  send_json(res, 200, options_.trends(store_, *record));
+  send_json(res, 200, options_.trends(reader(), *record));
 }
 
 void HttpService::run(const Request& req, Response& res) {
   const std::string id = req.matches[1];
-  const auto record = is_hex_id(id) ? store_.run(id) : std::nullopt;
+  const auto record = is_hex_id(id) ? reader().run(id) : std::nullopt;
   if (!record) return send_error(res, 404, "no run " + id.substr(0, kMaxIdLength));
-  send_json(res, 200, run_detail_json(store_, *record));
+  send_json(res, 200, run_detail_json(reader(), *record));
 }
 
 void HttpService::curves(const Request& req, Response& res) {
@@ -277,9 +284,9 @@ void HttpService::curves(const Request& req, Response& res) {
   const std::string format = req.has_param("format") ? req.get_param_value("format") : "json";
   if (format != "json" && format != "csv")
     return send_error(res, 400, "format must be json or csv");
-  if (!is_hex_id(id) || !store_.run(id))
+  if (!is_hex_id(id) || !reader().run(id))
     return send_error(res, 404, "no run " + id.substr(0, kMaxIdLength));
-  const auto curves = store_.curves(id);
+  const auto curves = reader().curves(id);
   if (format == "csv") {
     res.status = 200;
     return res.set_content(curves_csv(curves), "text/csv; charset=utf-8");

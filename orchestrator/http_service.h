@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <vector>
+#include <atomic>
 
 #include "orchestrator/http_events.h"
 #include "orchestrator/scheduler.h"
@@ -38,6 +40,9 @@ struct HttpOptions {
   std::string cors_origin;     // empty: no CORS headers
   std::size_t max_body_bytes = kDefaultMaxBodyBytes;
   std::size_t threads = kDefaultThreads;
+  // Read-only connections the handlers read through (WAL: never blocked by the scheduler's
+  // writes, nor by each other); 0 reads through the writing Store.
+  std::size_t read_connections = 4;
   TrendEvaluator trends;  // empty: /trends answers 501
 };
 
@@ -68,9 +73,13 @@ class HttpService {
   void run(const httplib::Request& req, httplib::Response& res);
   void curves(const httplib::Request& req, httplib::Response& res);
   std::optional<StudyRecord> find_study(const std::string& id_or_name) const;
+  // A read-only connection for this request, in turn.
+  const Store& reader() const;
 
   Store& store_;
   Scheduler& scheduler_;
+  std::vector<std::unique_ptr<Store>> readers_;
+  mutable std::atomic<std::size_t> next_reader_{0};
   HttpOptions options_;
   EventHub events_;
   httplib::Server server_;
