@@ -365,11 +365,14 @@ Outcome fluid_builds_up(const Studies& s) {
   return out;
 }
 
-// The flow section of a run nearest mid-length, or null.
+// The first flow section of a run (fig09 has one, at mid-length), or null.
 const json* mid_section(const RunData& run) {
-  const json& sections = run.diagnostics.value("sections", json::array());
-  if (!sections.is_array() || sections.empty() || !sections[0].is_object()) return nullptr;
-  return &sections[0];
+  const auto sections = run.diagnostics.find("sections");
+  if (sections == run.diagnostics.end() || !sections->is_array() || sections->empty() ||
+      !(*sections)[0].is_object()) {
+    return nullptr;
+  }
+  return &(*sections)[0];
 }
 
 std::optional<double> section_number(const RunData& run, const std::string& key) {
