@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "orchestrator/http_service.h"
+#include "orchestrator/http_trends.h"
 #include "orchestrator/local_backend.h"
 #include "orchestrator/scheduler.h"
 #include "orchestrator/store.h"
@@ -86,6 +87,7 @@ int serve_command(const Args& args) {
                                              1 << 30));
   http.threads = std::size_t(
       int_flag(args, "--http-threads", int(orc::HttpOptions::kDefaultThreads), 1, 4096));
+  http.trends = orc::trends_for_study;
 
   // Signals are taken by sigwait() on this thread only; every thread started below inherits
   // the mask, so none of them is interrupted.

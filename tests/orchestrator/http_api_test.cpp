@@ -3,6 +3,7 @@
 // health, and every error case (400 with the validation errors, 404 JSON for unknown ids).
 #include <gtest/gtest.h>
 
+#include "orchestrator/http_trends.h"
 #include "tests/orchestrator/http_support.h"
 
 namespace twinmix::orchestrator {
@@ -219,6 +220,22 @@ TEST(HttpApi, TrendsAnswer501UntilTheCheckerIsWiredAndItsResultWhenItIs) {
   const auto r = c.Get(("/api/studies/" + id + "/trends").c_str());
   ASSERT_EQ(r->status, 200);
   EXPECT_EQ(body_json(r)["study"], id);
+}
+
+TEST(HttpApi, TrendsOfAStudyAreTheCheckersClaimsAboutIt) {
+  HttpOptions options;
+  options.trends = trends_for_study;
+  ServiceFixture f(options);
+  auto c = f.client();
+  const std::string id = body_json(c.Post("/api/studies", study_body().dump(), kJson))["study_id"];
+  const auto r = c.Get(("/api/studies/" + id + "/trends").c_str());
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const json body = body_json(r);
+  EXPECT_EQ(body["study_id"], id);
+  EXPECT_TRUE(body["claims"].is_array());
+  EXPECT_TRUE(body["claims"].empty());  // a channel study is none of the paper's
+  EXPECT_FALSE(body.contains("convergence"));
 }
 
 TEST(HttpApi, HealthReportsTheSchema) {

@@ -1,0 +1,28 @@
+#include "orchestrator/http_trends.h"
+
+#include <algorithm>
+
+#include "orchestrator/trends.h"
+
+namespace twinmix::orchestrator {
+
+nlohmann::json trends_for_study(const Store& store, const StudyRecord& study) {
+  using nlohmann::json;
+  const json all = evaluate_trends(store, study.tier);
+  json claims = json::array();
+  json counts = json::object();
+  for (const auto& claim : all.value("claims", json::array())) {
+    const json ids = claim.value("study_ids", json::array());
+    if (std::find(ids.begin(), ids.end(), json(study.study_id)) == ids.end()) continue;
+    const std::string verdict = claim.value("verdict", "");
+    counts[verdict] = counts.value(verdict, 0) + 1;
+    claims.push_back(claim);
+  }
+  json out = {{"study_id", study.study_id}, {"tier", study.tier}, {"claims", claims},
+              {"counts", counts}};
+  const json convergence = evaluate_convergence(store, study.tier);
+  if (convergence.value("study_id", "") == study.study_id) out["convergence"] = convergence;
+  return out;
+}
+
+}  // namespace twinmix::orchestrator

@@ -1,0 +1,16 @@
+// GET /api/studies/{id}/trends: the claims of the paper's trend checker (trends.h, issue 8) that
+// concern one study, evaluated at that study's tier, plus the convergence table when the study
+// is the convergence study.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "orchestrator/store.h"
+
+namespace twinmix::orchestrator {
+
+// {"study_id", "tier", "claims": [...claims whose study_ids include the study...],
+//  "counts": {verdict: n} over those claims, "convergence": {...} (convergence study only)}
+nlohmann::json trends_for_study(const Store& store, const StudyRecord& study);
+
+}  // namespace twinmix::orchestrator
