@@ -13,7 +13,7 @@ constexpr double kMm = 1e-3;
 constexpr double kDeg = M_PI / 180;
 constexpr double kMargin_mm = 10;      // around the barrel's bores, for the wall and labels
 constexpr double kTitleBand_mm = 17;   // above the picture
-constexpr double kLegendBand_mm = 16;  // below it
+constexpr double kLegendBand_mm = 19;  // below it
 constexpr double kScaleBar_mm = 10;
 constexpr const char* kFluidColour = "#9ecae1";
 constexpr const char* kBarrelColour = "#969696";
@@ -32,7 +32,7 @@ std::string num(double v) {
 // Figures for a reader: four significant digits.
 std::string fig(double v) {
   std::ostringstream s;
-  s << std::setprecision(4) << (std::abs(v) < 5e-13 ? 0.0 : v);
+  s << std::setprecision(4) << (std::abs(v) < 1e-9 ? 0.0 : v);  // rounding noise reads 0
   return s.str();
 }
 
@@ -155,7 +155,7 @@ std::string cross_section_svg(const ExtruderGeometry& g, double z_m, double angl
   };
   swatch(x0 + 2, kBarrelColour, "barrel (body 0)");
   swatch(x0 + 32, kImpellerColour, "impellers (bodies 1, 2)");
-  swatch(x0 + 78, kFluidColour, std::isfinite(fill_level_m) ? "fluid, below - - -" : "fluid");
+  swatch(x0 + 78, kFluidColour, "fluid");
   svg << "<path d=\"M " << num(x1 - 4 - kScaleBar_mm) << " " << num(ly) << " h "
       << num(kScaleBar_mm) << "\" stroke=\"" << kInkColour << "\" stroke-width=\"0.5\"/><text x=\""
       << num(x1 - 4 - kScaleBar_mm) << "\" y=\"" << num(ly - 1.5) << "\" font-size=\"3\" fill=\""
@@ -168,6 +168,9 @@ std::string cross_section_svg(const ExtruderGeometry& g, double z_m, double angl
        "Both impellers turn counter-clockwise at " + fig(g.omega_rad_s()) +
            " rad/s; periodic length " + fig(g.length_m() / kMm) + " mm");
   if (!dots.empty()) text(ly + 9.5, 2.5, dots.substr(2));
+  if (std::isfinite(fill_level_m)) {
+    text(ly + 13, 2.5, "dashed: the fill level, y = " + fig(fill_level_m / kMm) + " mm");
+  }
   svg << "</svg>\n";
   return svg.str();
 }
