@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libsqlite3-dev sqlite3 nlohmann-json3-dev libhdf5-dev libcpp-httplib-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev clang clang-format libclang-rt-14-dev
-  chromium
+  chromium curl
 )
 # Node.js for the dashboard's npm packages and the end-to-end test; Debian's unless one is present.
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)

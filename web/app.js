@@ -259,7 +259,7 @@ async function loadTrends(id) {
   el.classList.remove('muted');
   el.innerHTML = `<table><thead><tr><th>claim</th><th>figure</th><th>paper</th><th>measured</th><th>verdict</th></tr></thead><tbody>${
     claims.map((c) => `<tr><td>${esc(c.claim ?? c.id)}</td><td>${esc(c.figure)}</td><td>${esc(c.paper ?? c.expected)}</td>
-      <td>${esc(typeof c.measured === 'object' ? JSON.stringify(c.measured) : c.measured)}</td>
+      <td>${esc(c.summary || (typeof c.measured === 'object' ? JSON.stringify(c.measured) : c.measured))}</td>
       <td class="verdict-${esc(String(c.verdict).replace(/\s+/g, '-'))}">${esc(c.verdict)}</td></tr>`).join('')}</tbody></table>`;
 }
 

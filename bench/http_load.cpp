@@ -1,0 +1,221 @@
+// Load benchmark of the HTTP service (not a unit test): N concurrent clients poll a study's status
+// while the study's two runs compute on two local workers, against the same two runs with no
+// clients. Reports the latency of the polls (p50, p99, max) and how much slower the runs were.
+//
+// usage: twinmix_http_load TWINMIX_BINARY [--clients 100] [--interval-ms 100] [--dp 3.0]
+//                          [--end-s 3.0] [--repeat 1]
+// With --repeat R the quiet and the loaded measurement alternate R times (a shared machine
+// drifts); the slowdown is that of the summed run times, the latencies are of every request.
+// docs/api.md has the figures measured on the development machine and how to repeat them.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "orchestrator/http_service.h"
+#include "orchestrator/local_backend.h"
+#include "orchestrator/scheduler.h"
+#include "orchestrator/store.h"
+#include "orchestrator/study.h"
+
+namespace {
+
+namespace orc = twinmix::orchestrator;
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+struct Settings {
+  std::string twinmix;
+  int clients = 100;
+  int interval_ms = 100;
+  double dp_mm = 3.0, end_s = 3.0;
+  int repeat = 1;
+};
+
+struct Outcome {
+  std::vector<double> run_wall_s;  // wall_seconds of each run as the solver reported it
+  std::vector<double> latencies_ms;
+  std::size_t failed_requests = 0;
+  double elapsed_s = 0;
+  double self_cpu_s = 0;      // this process: the service and the polling clients
+  double children_cpu_s = 0;  // the `twinmix run` children (reaped by the local backend)
+};
+
+double cpu_seconds(int who) {
+  rusage u{};
+  ::getrusage(who, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+json study(const Settings& s) {
+  return {{"name", "http-load"},
+          {"base",
+           {{"geometry", {{"element", "kneading"}}},
+            {"resolution", {{"dp_mm", s.dp_mm}}},
+            {"time", {{"end_s", s.end_s}, {"output_every_s", s.end_s / 10}}},
+            {"stability", {{"max_density_deviation", 0.5}}}}},
+          {"axes", {{"geometry.stagger_deg", {30, 60}}}}};
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+// One measurement: a fresh database, the study submitted over HTTP, `clients` pollers (0: none).
+Outcome measure(const Settings& s, int clients) {
+  const fs::path dir = fs::temp_directory_path() / ("twinmix-http-load-" + std::to_string(::getpid()) +
+                                                    "-" + std::to_string(clients));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Outcome out;
+  {
+    orc::Store store((dir / "load.db").string());
+    orc::LocalBackendOptions local;
+    local.executable = s.twinmix;
+    local.slots = 2;
+    orc::Scheduler scheduler(store, std::make_unique<orc::LocalBackend>(local));
+    orc::HttpOptions options;
+    options.port = 0;
+    orc::HttpService service(store, scheduler, options);
+    scheduler.set_listener([&service](const orc::SchedulerEvent& e) { service.events().publish(e); });
+    scheduler.start();
+    service.start();
+
+    httplib::Client submitter("127.0.0.1", service.port());
+    const auto r = submitter.Post("/api/studies", json{{"study", study(s)}}.dump(), "application/json");
+    if (!r || r->status != 201) {
+      std::cerr << "submit failed: " << (r ? r->body : "no response") << "\n";
+      std::exit(1);
+    }
+    const std::string id = json::parse(r->body)["study_id"];
+    const std::string path = "/api/studies/" + id;
+    const auto started = Clock::now();
+    const double self0 = cpu_seconds(RUSAGE_SELF), children0 = cpu_seconds(RUSAGE_CHILDREN);
+
+    std::atomic<bool> done{false};
+    std::mutex mutex;
+    std::vector<std::thread> pollers;
+    for (int c = 0; c < clients; ++c) {
+      pollers.emplace_back([&, c] {
+        httplib::Client client("127.0.0.1", service.port());
+        client.set_keep_alive(true);
+        std::vector<double> mine;
+        std::size_t failed = 0;
+        // Spread the clients over the interval so they do not poll in lockstep.
+        std::this_thread::sleep_for(std::chrono::milliseconds(s.interval_ms * c / std::max(1, clients)));
+        while (!done) {
+          const auto t0 = Clock::now();
+          const auto res = client.Get(path.c_str());
+          const auto t1 = Clock::now();
+          if (!res || res->status != 200) ++failed;
+          else mine.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+          std::this_thread::sleep_until(t0 + std::chrono::milliseconds(s.interval_ms));
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        out.latencies_ms.insert(out.latencies_ms.end(), mine.begin(), mine.end());
+        out.failed_requests += failed;
+      });
+    }
+    scheduler.wait_until_settled(id, std::chrono::minutes(30));
+    out.elapsed_s = std::chrono::duration<double>(Clock::now() - started).count();
+    done = true;
+    for (auto& t : pollers) t.join();
+    out.self_cpu_s = cpu_seconds(RUSAGE_SELF) - self0;
+    out.children_cpu_s = cpu_seconds(RUSAGE_CHILDREN) - children0;
+    for (const auto& row : store.study_runs(id)) {
+      if (row.run.status != orc::RunStatus::Completed) {
+        std::cerr << "run " << row.run.run_id << " ended " << orc::to_string(row.run.status) << ": "
+                  << row.run.error << "\n";
+        std::exit(1);
+      }
+      out.run_wall_s.push_back(row.run.wall_seconds.value_or(0));
+    }
+    service.stop();
+    scheduler.stop();
+  }
+  fs::remove_all(dir);
+  return out;
+}
+
+double mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0 : sum / double(v.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings s;
+  if (argc < 2) {
+    std::cerr << "usage: twinmix_http_load TWINMIX_BINARY [--clients N] [--interval-ms MS] "
+                 "[--dp MM] [--end-s S]\n";
+    return 2;
+  }
+  s.twinmix = argv[1];
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    const std::string value = argv[i + 1];
+    if (flag == "--clients") s.clients = std::stoi(value);
+    else if (flag == "--interval-ms") s.interval_ms = std::stoi(value);
+    else if (flag == "--dp") s.dp_mm = std::stod(value);
+    else if (flag == "--end-s") s.end_s = std::stod(value);
+    else if (flag == "--repeat") s.repeat = std::stoi(value);
+    else {
+      std::cerr << "unknown flag " << flag << "\n";
+      return 2;
+    }
+  }
+  std::printf("two kneading runs (dp %.2g mm, %.3g s simulated) on two workers; %d clients polling "
+              "GET /api/studies/{id} every %d ms\n",
+              s.dp_mm, s.end_s, s.clients, s.interval_ms);
+  std::vector<double> quiet_runs, loaded_runs, latencies;
+  std::size_t failed = 0;
+  double loaded_elapsed = 0, quiet_child_cpu = 0, loaded_child_cpu = 0, loaded_self_cpu = 0;
+  for (int r = 0; r < s.repeat; ++r) {
+    const Outcome quiet = measure(s, 0);
+    std::printf("[%d] without clients: runs %.2f s and %.2f s\n", r + 1, quiet.run_wall_s[0],
+                quiet.run_wall_s[1]);
+    const Outcome loaded = measure(s, s.clients);
+    std::printf("[%d] with %d clients: runs %.2f s and %.2f s; p50 %.2f ms, p99 %.2f ms\n", r + 1,
+                s.clients, loaded.run_wall_s[0], loaded.run_wall_s[1],
+                percentile(loaded.latencies_ms, 0.5), percentile(loaded.latencies_ms, 0.99));
+    quiet_runs.insert(quiet_runs.end(), quiet.run_wall_s.begin(), quiet.run_wall_s.end());
+    loaded_runs.insert(loaded_runs.end(), loaded.run_wall_s.begin(), loaded.run_wall_s.end());
+    latencies.insert(latencies.end(), loaded.latencies_ms.begin(), loaded.latencies_ms.end());
+    failed += loaded.failed_requests;
+    loaded_elapsed += loaded.elapsed_s;
+    quiet_child_cpu += quiet.children_cpu_s;
+    loaded_child_cpu += loaded.children_cpu_s;
+    loaded_self_cpu += loaded.self_cpu_s;
+  }
+  std::printf("requests: %zu answered (%.0f per second), %zu failed\n", latencies.size(),
+              double(latencies.size()) / loaded_elapsed, failed);
+  std::printf("latency: p50 %.2f ms, p99 %.2f ms, max %.2f ms\n", percentile(latencies, 0.5),
+              percentile(latencies, 0.99), percentile(latencies, 1.0));
+  std::printf("run wall time: %.2f s without clients, %.2f s with (mean); slowdown %+.1f %%\n",
+              mean(quiet_runs), mean(loaded_runs), 100 * (mean(loaded_runs) / mean(quiet_runs) - 1));
+  // CPU time is steadier than wall time on a shared machine: what the runs needed, and what the
+  // service and its clients took beside them.
+  std::printf("run CPU time: %.2f core-s without clients, %.2f with; %+.1f %%\n", quiet_child_cpu,
+              loaded_child_cpu, 100 * (loaded_child_cpu / quiet_child_cpu - 1));
+  std::printf("service + clients CPU: %.2f core-s over %.1f s (%.3f cores, %.0f us per request)\n",
+              loaded_self_cpu, loaded_elapsed, loaded_self_cpu / loaded_elapsed,
+              1e6 * loaded_self_cpu / double(std::max<std::size_t>(1, latencies.size())));
+  return 0;
+}
