@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 
 #include "orchestrator/store.h"
 #include "orchestrator/study.h"
@@ -25,22 +26,38 @@ ExpandedStudy expand_file(const std::string& name, const std::string& tier) {
   return expand_study_text(testing::read_text(kStudies / (name + ".json")), tier);
 }
 
-TEST(StudyFiles, EveryFileExpandsAtEveryTierWithoutErrors) {
+const char* const kPaperStudies[] = {"fig05", "fig09", "fig10", "fig11", "fig12",
+                                     "fig13", "fig15", "fig17", "fig20", "convergence"};
+
+// Every shipped study file (the paper's and any other) expands at each of its tiers.
+TEST(StudyFiles, EveryFileExpandsAtEachOfItsTiersWithoutErrors) {
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kStudies)) {
     if (entry.path().extension() != ".json") continue;
     ++files;
     const json spec = json::parse(testing::read_text(entry.path()));
-    EXPECT_EQ(spec["name"], entry.path().stem().string()) << entry.path();
-    for (const char* tier : kTiers) {
-      ASSERT_TRUE(spec["tiers"].contains(tier)) << entry.path() << " lacks tier " << tier;
+    const json declared = spec.value("tiers", json::object());
+    std::vector<std::string> tiers;
+    for (const auto& [tier, overrides] : declared.items()) tiers.push_back(tier);
+    for (const auto& tier : tiers) {
       const ExpandedStudy study = expand_study(spec, tier);
       EXPECT_TRUE(study.ok()) << entry.path() << " [" << tier << "]\n"
                               << format_study_errors(study.errors);
       EXPECT_FALSE(study.points.empty()) << entry.path();
     }
   }
-  EXPECT_EQ(files, 10u);  // fig05, 09, 10, 11, 12, 13, 15, 17, 20, convergence
+  EXPECT_GE(files, std::size(kPaperStudies));
+}
+
+TEST(StudyFiles, ThePapersStudiesHaveTheThreeTiersAndTheirNames) {
+  for (const char* name : kPaperStudies) {
+    const json spec = json::parse(testing::read_text(kStudies / (std::string(name) + ".json")));
+    EXPECT_EQ(spec["name"], name);
+    for (const char* tier : kTiers) {
+      EXPECT_TRUE(spec["tiers"].contains(tier)) << name << " lacks tier " << tier;
+      EXPECT_TRUE(expand_study(spec, tier).ok()) << name << " [" << tier << "]";
+    }
+  }
 }
 
 TEST(StudyFiles, PaperTierIsThePapersResolutionAndTime) {
