@@ -469,7 +469,7 @@ std::vector<Claim> make_claims() {
        }},
       {"gap_kneading_axial_weak", "Axial mixing in kneading blocks depends only weakly on gap",
        "12", {"fig12"}, "very weak in the axial direction for the kneading blocks",
-       "|relative change of V2 gain over the gaps| <= max(0.5 x V1's, 0.1)",
+       "abs(relative change of V2 gain over the gaps) <= max(0.5 x V1's, 0.1)",
        gap_kneading_axial_weak},
       {"gap_effect_larger_for_screws", "The gap matters more for screws than for kneading blocks",
        "12, 13", {"fig12", "fig13"}, "the magnitude of the increase larger for the screw elements",
