@@ -26,7 +26,7 @@ target_link_libraries(studies_tests PRIVATE twinmix_orchestrator GTest::gtest_ma
 target_compile_definitions(studies_tests PRIVATE TWINMIX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            TWINMIX_BINARY="$<TARGET_FILE:twinmix>")
 add_dependencies(studies_tests twinmix)
-gtest_discover_tests(studies_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "studies;slow" TIMEOUT 1200)
+gtest_discover_tests(studies_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 1200)
 
 # The dashboard end to end in headless Chromium (tests/e2e/dashboard.mjs); skipped (exit 77) when
 # chromium or the npm packages of web/ are missing.
