@@ -10,16 +10,22 @@ Simulation::Simulation(const scene::Scene& scene, Setup setup)
       constants_(derive_constants(scene, setup_)) {
   particles_.finalise();
   move_walls(particles_, setup_.bodies, setup_.domain, 0);
-  evaluate_rates();
+  find_neighbours();
+  update_pressure(particles_, constants_);
+  evaluate_accelerations();
   particles_.ax.swap(new_rates_.ax), particles_.ay.swap(new_rates_.ay);
-  particles_.az.swap(new_rates_.az), particles_.drho.swap(new_rates_.drho);
+  particles_.az.swap(new_rates_.az);
 }
 
-// Velocity Verlet with a predicted velocity (second order, one rate evaluation per step):
-//   v_half = v_n + dt/2 a_n,  x_{n+1} = x_n + dt v_half,  v* = v_half + dt/2 a_n,
-//   a_{n+1} = a(x_{n+1}, v*, rho*),  v_{n+1} = v* + dt/2 (a_{n+1} - a_n);  rho likewise.
-// v* differs from v_{n+1} by O(dt^2), so the velocity-dependent viscous and continuity terms keep
-// the scheme second order (docs/physics.md).
+// Stoermer-Verlet (kick-drift-kick) with the density as a second position-like variable
+// (docs/physics.md, "Time integration"):
+//   v_half   = v_n + dt/2 a_n                       kick
+//   x_{n+1}  = x_n + dt v_half                      drift; walls placed at t_{n+1}
+//   rho_{n+1} = rho_n + dt D(x_mid, v_half)         continuity (3), midpoint rule
+//   a_{n+1}  = a(x_{n+1}, rho_{n+1}, v*),  v* = v_half + dt/2 a_n
+//   v_{n+1}  = v_half + dt/2 a_{n+1}                kick
+// For the pressure-density (acoustic) pair this is the symplectic leapfrog, neutrally stable for
+// omega dt < 2; the viscous term sees the predicted v*, O(dt^2) from v_{n+1}.
 void Simulation::step(double t_stop) {
   double dt = stable_time_step(particles_, constants_);
   if (time_s_ + dt > t_stop) dt = t_stop - time_s_;
@@ -27,20 +33,32 @@ void Simulation::step(double t_stop) {
   drift(dt);
   time_s_ = time_s_ + dt >= t_stop ? t_stop : time_s_ + dt;
   move_walls(particles_, setup_.bodies, setup_.domain, time_s_);
-  kick(dt / 2);
-  evaluate_rates();
+  find_neighbours();
+  integrate_density(dt);
+  update_pressure(particles_, constants_);
+  kick(dt / 2);  // v* for the viscous term and the wall's no-slip velocity
+  evaluate_accelerations();
   correct(dt / 2);
   last_dt_ = dt;
   ++steps_;
 }
 
-void Simulation::evaluate_rates() {
+void Simulation::find_neighbours() {
   grid_.build(particles_, setup_.domain, constants_.kernel.support());
   if (steps_ % kReorderEverySteps == 0) {
     sort_fluid_by_cell();
     grid_.build(particles_, setup_.domain, constants_.kernel.support());
   }
-  update_pressure(particles_, constants_);
+}
+
+void Simulation::integrate_density(double dt) {
+  compute_density_rate(particles_, grid_, constants_, dt, particles_.drho);
+  Particles& ps = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) ps.rho[i] += dt * ps.drho[i];
+}
+
+void Simulation::evaluate_accelerations() {
   if (constants_.wall_model == WallModel::Adami2012) {
     extrapolate_walls_adami(particles_, grid_, constants_);
   }
@@ -61,7 +79,6 @@ void Simulation::kick(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
     ps.vx[i] += dt * ps.ax[i], ps.vy[i] += dt * ps.ay[i], ps.vz[i] += dt * ps.az[i];
-    ps.rho[i] += dt * ps.drho[i];
   }
 }
 
@@ -75,6 +92,7 @@ void Simulation::drift(double dt) {
   }
 }
 
+// v_{n+1} = v* + dt/2 (a_{n+1} - a_n) = v_half + dt/2 a_{n+1}; a_{n+1} becomes the current rate.
 void Simulation::correct(double half_dt) {
   Particles& ps = particles_;
   Rates& r = new_rates_;
@@ -83,9 +101,8 @@ void Simulation::correct(double half_dt) {
     ps.vx[i] += half_dt * (r.ax[i] - ps.ax[i]);
     ps.vy[i] += half_dt * (r.ay[i] - ps.ay[i]);
     ps.vz[i] += half_dt * (r.az[i] - ps.az[i]);
-    ps.rho[i] += half_dt * (r.drho[i] - ps.drho[i]);
   }
-  ps.ax.swap(r.ax), ps.ay.swap(r.ay), ps.az.swap(r.az), ps.drho.swap(r.drho);
+  ps.ax.swap(r.ax), ps.ay.swap(r.ay), ps.az.swap(r.az);
 }
 
 }  // namespace twinmix::sph

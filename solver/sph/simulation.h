@@ -27,8 +27,10 @@ class Simulation {
   const Setup& setup() const { return setup_; }
 
  private:
-  void evaluate_rates();  // neighbours -> walls -> pressure -> continuity and momentum
-  void kick(double dt);   // v += dt a, rho += dt drho (fluid)
+  void find_neighbours();               // grid at the current positions (fluid re-sorted now and then)
+  void integrate_density(double dt);    // continuity (3) with the half-step velocity
+  void evaluate_accelerations();        // walls (adami) -> momentum (6)
+  void kick(double dt);                 // v += dt a (fluid)
   void drift(double dt);  // x += dt v (fluid), wrapped into the periodic box
   void correct(double half_dt);
   // Stores the fluid in cell order so that neighbours are near in memory; particles keep their id.

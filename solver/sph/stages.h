@@ -10,10 +10,10 @@
 
 namespace twinmix::sph {
 
-// Rates of the fluid particles, written into the given arrays (size n_fluid).
+// Accelerations of the fluid particles, written into the given arrays (size n_fluid).
 struct Rates {
-  std::vector<double> ax, ay, az, drho;
-  void resize(std::size_t n) { ax.resize(n), ay.resize(n), az.resize(n), drho.resize(n); }
+  std::vector<double> ax, ay, az;
+  void resize(std::size_t n) { ax.resize(n), ay.resize(n), az.resize(n); }
 };
 
 // Places every wall particle by its body's rigid motion at time t: position, velocity,
@@ -29,7 +29,12 @@ void update_pressure(Particles& ps, const Constants& k);
 // of state, and the smoothed fluid velocity used for the no-slip condition.
 void extrapolate_walls_adami(Particles& ps, const NeighbourGrid& grid, const Constants& k);
 
-// Continuity (3) and momentum (6) for every fluid particle, with the walls of the chosen model.
+// Continuity (3) for every fluid particle at the mid-step separations r_ab - dt/2 v_ab, with the
+// (half-step) velocities the particles hold: the density rate of the midpoint rule.
+void compute_density_rate(const Particles& ps, const NeighbourGrid& grid, const Constants& k,
+                          double dt, std::vector<double>& drho);
+
+// Momentum (6) for every fluid particle, with the walls of the chosen model.
 void compute_fluid_rates(const Particles& ps, const NeighbourGrid& grid, const Constants& k,
                          Rates& out);
 

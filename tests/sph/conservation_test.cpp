@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "solver/scene/scene.h"
 #include "solver/sph/simulation.h"
 #include "tests/sph/test_setups.h"
@@ -49,6 +52,43 @@ TEST(Conservation, MassIsExactAndMomentumToRoundOff) {
   for (std::size_t i = 0; i < n; ++i) p_scale += sim.particles().mass[i] * 1e-3;
   EXPECT_LT((after.momentum - before.momentum).norm(), 1e-12 * p_scale);
   EXPECT_GT(sim.time(), 0);
+}
+
+// Kinetic plus elastic energy of the fluid. With the Cole equation of state the elastic energy per
+// unit mass is e(rho) = int_rho0^rho P(s) / s^2 ds = B [rho^(g-1) / ((g-1) rho0^g) + 1 / rho] - e0,
+// B = rho0 c^2 / g. Continuity (3) and the symmetric pressure term of (6) conserve the sum exactly
+// in continuous time.
+double total_energy(const sph::Particles& ps, const sph::Constants& k) {
+  const double g = k.eos.gamma, rho0 = k.rho0_kg_m3, B = rho0 * k.c_m_s * k.c_m_s / g;
+  auto e = [&](double rho) { return B * (std::pow(rho / rho0, g - 1) / ((g - 1) * rho0) + 1 / rho); };
+  double E = 0;
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+    const double v2 = ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i];
+    E += ps.mass[i] * (0.5 * v2 + e(ps.rho[i]) - e(rho0));
+  }
+  return E;
+}
+
+// Without viscosity nothing damps the sound waves that the random start sets off, so an integrator
+// that amplifies them (a Heun-type predictor-corrector does, by (omega dt)^4 / 8 per step) shows it
+// as growing energy. The Stoermer-Verlet scheme conserves a nearby energy. Measured over 3000 steps
+// (1500 h / c) of this 1000-particle box: the Heun-type scheme of the first version grew the energy
+// 2800-fold, this one keeps it within 1.3 % (the time step adapts, so it is not exactly symplectic).
+TEST(Integrator, AcousticEnergyIsConservedWithoutViscosity) {
+  auto r = scene::resolve({{"geometry", {{"element", "channel"}}},
+                           {"fluid", {{"viscosity_pa_s", 0.0}}},
+                           {"resolution", {{"dp_mm", 0.1}}}});
+  ASSERT_TRUE(r.ok());
+  sph::Simulation sim(r.scene, test_setups::periodic_box(10, 1e-4, 0.2, 1e-3));
+  const double E0 = total_energy(sim.particles(), sim.constants());
+  ASSERT_GT(E0, 0);
+  double E_min = E0, E_max = E0;
+  for (int s = 0; s < 3000; ++s) {
+    sim.step(1e9);
+    const double E = total_energy(sim.particles(), sim.constants());
+    E_min = std::min(E_min, E), E_max = std::max(E_max, E);
+  }
+  EXPECT_LT((E_max - E_min) / E0, 0.05) << "E0 " << E0 << " min " << E_min << " max " << E_max;
 }
 
 TEST(Periodic, WrapAndMinimumImage) {
