@@ -7,7 +7,9 @@ function(twinmix_test_binary area)
     target_link_libraries(${area}_tests PRIVATE ${ARGN} GTest::gtest_main)
     target_compile_definitions(${area}_tests PRIVATE TWINMIX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                TWINMIX_BINARY="$<TARGET_FILE:twinmix>")
-    gtest_discover_tests(${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+    # Passive OpenMP waits: ctest runs tests side by side, and spinning threads would starve each other.
+    gtest_discover_tests(${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area}
+                         ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
   endif()
 endfunction()
 

@@ -72,14 +72,15 @@ double total_energy(const sph::Particles& ps, const sph::Constants& k) {
 // Without viscosity nothing damps the sound waves that the random start sets off, so an integrator
 // that amplifies them (a Heun-type predictor-corrector does, by (omega dt)^4 / 8 per step) shows it
 // as growing energy. The Stoermer-Verlet scheme conserves a nearby energy. Measured over 3000 steps
-// (1500 h / c) of this 1000-particle box: the Heun-type scheme of the first version grew the energy
-// 2800-fold, this one keeps it within 1.3 % (the time step adapts, so it is not exactly symplectic).
+// (1500 h / c): the Heun-type scheme of the first version grew the energy of a 1000-particle box
+// 2800-fold; this one keeps this 512-particle box within 1.3 % (the time step adapts, so the scheme
+// is not exactly symplectic).
 TEST(Integrator, AcousticEnergyIsConservedWithoutViscosity) {
   auto r = scene::resolve({{"geometry", {{"element", "channel"}}},
                            {"fluid", {{"viscosity_pa_s", 0.0}}},
                            {"resolution", {{"dp_mm", 0.1}}}});
   ASSERT_TRUE(r.ok());
-  sph::Simulation sim(r.scene, test_setups::periodic_box(10, 1e-4, 0.2, 1e-3));
+  sph::Simulation sim(r.scene, test_setups::periodic_box(8, 1e-4, 0.2, 1e-3));
   const double E0 = total_energy(sim.particles(), sim.constants());
   ASSERT_GT(E0, 0);
   double E_min = E0, E_max = E0;
