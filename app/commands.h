@@ -16,6 +16,7 @@ int study_command(const Args& args);     // study_command.cpp
 int export_command(const Args& args);    // export_command.cpp
 int trends_command(const Args& args);    // trends_command.cpp
 int serve_command(const Args& args);     // serve_command.cpp
+int bench_command(const Args& args);     // bench_command.cpp
 
 // Small argument helpers shared by the commands.
 bool has_flag(const Args& args, const std::string& flag);

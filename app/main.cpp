@@ -25,6 +25,8 @@ commands:
                           the paper's published trends, claim by claim, on the stored results
   serve --db FILE [--host H] [--port P] [--workers N] [--token T] [--web DIR]
                           the HTTP API and dashboard, with local workers
+  bench [--scene FILE] [--dp MM,MM,...] [--steps N] [--repeats R] [--threads N] [--json]
+                          throughput of the SPH step (default: the kneading block at 3, 1.5, 0.75 mm)
   scene --doc             the scene parameter table (Markdown)
   scene --check FILE      validate a scene file and print it with every default filled in
 )";
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
       {"export", export_command},
       {"trends", trends_command},
       {"serve", serve_command},
+      {"bench", bench_command},
   };
   if (argc < 2 || commands.find(argv[1]) == commands.end()) {
     std::cerr << kUsage;
