@@ -1,8 +1,13 @@
 // The subcommands of the twinmix program; each takes the arguments after its name.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace twinmix::orchestrator {
+class Backend;
+}
 
 namespace twinmix::app {
 
@@ -22,5 +27,13 @@ int bench_command(const Args& args);     // bench_command.cpp
 bool has_flag(const Args& args, const std::string& flag);
 // The value after `flag`, or `fallback` when the flag is absent. Throws if the value is missing.
 std::string flag_value(const Args& args, const std::string& flag, const std::string& fallback);
+
+// The backend that --backend local|slurm and its options choose (backend_choice.cpp), and a
+// line for the user about it ("2 workers x 1 threads").
+struct BackendChoice {
+  std::unique_ptr<orchestrator::Backend> backend;
+  std::string description;
+};
+BackendChoice make_backend(const Args& args, int threads);
 
 }  // namespace twinmix::app

@@ -31,6 +31,8 @@ constexpr const char* kUsage =
     "usage: twinmix serve --db FILE [--host 127.0.0.1] [--port 8080] [--workers N]\n"
     "                     [--threads-per-run M] [--max-attempts K] [--token T] [--web DIR]\n"
     "                     [--cors-origin ORIGIN] [--max-body-bytes B] [--http-threads H]\n"
+    "                     [--runs-dir DIR] [--backend local|slurm] [--partition P] [--account A]\n"
+    "                     [--slurm-poll-s S]\n"
     "  Binding to an address other than loopback requires --token; mutating requests then need\n"
     "  'Authorization: Bearer T'. --web defaults to the web/ folder of the source tree.\n";
 
@@ -72,9 +74,8 @@ int serve_command(const Args& args) {
     std::cerr << kUsage;
     return kExitUsage;
   }
-  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = int_flag(args, "--threads-per-run", 1, 1, 1024);
-  const int workers = int_flag(args, "--workers", std::max(1, cores / threads), 1, 1024);
+  BackendChoice backend = make_backend(args, threads);
 
   orc::HttpOptions http;
   http.host = flag_value(args, "--host", "127.0.0.1");
@@ -101,10 +102,8 @@ int serve_command(const Args& args) {
   orc::SchedulerOptions options;
   options.threads_per_run = threads;
   options.max_attempts = int_flag(args, "--max-attempts", kDefaultMaxAttempts, 1, 100);
-  orc::LocalBackendOptions local;
-  local.executable = orc::current_executable();
-  local.slots = std::size_t(workers);
-  orc::Scheduler scheduler(store, std::make_unique<orc::LocalBackend>(local), options);
+  options.runs_root = flag_value(args, "--runs-dir", "");
+  orc::Scheduler scheduler(store, std::move(backend.backend), options);
   orc::HttpService service(store, scheduler, http);
   scheduler.set_listener([&service](const orc::SchedulerEvent& e) {
     if (e.kind == orc::SchedulerEvent::Kind::Error)
@@ -115,8 +114,7 @@ int serve_command(const Args& args) {
   service.start();
   const std::string host = http.host.find(':') != std::string::npos ? "[" + http.host + "]" : http.host;
   std::cout << "twinmix serve: dashboard at http://" << host << ":" << service.port() << "/ ("
-            << workers << " workers x " << threads << " threads, database " << db << ")"
-            << std::endl;
+            << backend.description << ", database " << db << ")" << std::endl;
 
   int sig = 0;
   sigwait(&stop_signals, &sig);

@@ -10,11 +10,9 @@
 #include <iostream>
 #include <map>
 #include <sstream>
-#include <thread>
 
 #include "app/commands.h"
 #include "orchestrator/canonical_json.h"
-#include "orchestrator/local_backend.h"
 #include "orchestrator/run_identity.h"
 #include "orchestrator/scheduler.h"
 #include "orchestrator/store.h"
@@ -39,7 +37,9 @@ constexpr std::size_t kMaxLiveLines = 20;
 
 constexpr const char* kUsage =
     "usage: twinmix study SPEC.json --db FILE [--tier NAME] [--workers N] [--threads-per-run M]\n"
-    "                     [--max-attempts K] [--dry-run]\n"
+    "                     [--max-attempts K] [--runs-dir DIR] [--dry-run]\n"
+    "                     [--backend local|slurm] [--partition P] [--account A]\n"
+    "                     [--slurm-poll-s S]\n"
     "       twinmix study explain RUN_ID --db FILE\n"
     "       twinmix study cancel STUDY --db FILE\n";
 
@@ -162,18 +162,15 @@ class Display {
 
 int run_study(const orc::ExpandedStudy& study, const std::string& db, const Args& args) {
   const int threads = positive_int(args, "--threads-per-run", 1);
-  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
-  const int workers = positive_int(args, "--workers", std::max(1, cores / threads));
   const int max_attempts = positive_int(args, "--max-attempts", kDefaultMaxAttempts);
+  BackendChoice backend = make_backend(args, threads);
 
   orc::Store store(db);
   orc::SchedulerOptions options;
   options.threads_per_run = threads;
   options.max_attempts = max_attempts;
-  orc::LocalBackendOptions local;
-  local.executable = orc::current_executable();
-  local.slots = std::size_t(workers);
-  orc::Scheduler scheduler(store, std::make_unique<orc::LocalBackend>(local), options);
+  options.runs_root = flag_value(args, "--runs-dir", "");
+  orc::Scheduler scheduler(store, std::move(backend.backend), options);
   scheduler.set_listener([](const orc::SchedulerEvent& e) {
     if (e.kind == orc::SchedulerEvent::Kind::Error)
       std::cerr << "twinmix study: " << e.message << "\n";
@@ -184,8 +181,8 @@ int run_study(const orc::ExpandedStudy& study, const std::string& db, const Args
   const orc::SubmitOutcome submitted = scheduler.submit(study);
   std::cerr << "study " << study.name << " (" << study.study_id << "): " << submitted.runs
             << " runs, " << submitted.queued << " new, " << submitted.requeued << " requeued, "
-            << submitted.reused << " reused; " << workers << " workers x " << threads
-            << " threads; runs in " << scheduler.runs_root().string() << "\n";
+            << submitted.reused << " reused; " << backend.description << "; runs in "
+            << scheduler.runs_root().string() << "\n";
 
   Display display(::isatty(2) == 1);
   while (g_signal == 0) {

@@ -31,6 +31,12 @@ struct LaunchRequest {
   std::filesystem::path scene_file;
   std::filesystem::path log_file;  // where the child's output goes
   int threads = 1;
+  std::string study;  // the study it was claimed for ("name-id"): a cluster's job name
+};
+
+struct LaunchOutcome {
+  std::string job;    // its job id, when it started
+  std::string error;  // else why it could not start
 };
 
 struct ExitInfo {
@@ -57,6 +63,20 @@ class Backend {
   virtual std::size_t free_slots() const = 0;
   // Starts an attempt; returns its job id (a pid, a cluster job id). Throws BackendError.
   virtual std::string launch(const LaunchRequest& request) = 0;
+  // Starts the attempts of one scheduling pass (at most free_slots()); one outcome per request,
+  // in order. A cluster backend submits them together, as job arrays; by default each one is
+  // launch()ed.
+  virtual std::vector<LaunchOutcome> launch_batch(const std::vector<LaunchRequest>& requests) {
+    std::vector<LaunchOutcome> out;
+    for (const auto& request : requests) {
+      try {
+        out.push_back({launch(request), ""});
+      } catch (const std::exception& e) {
+        out.push_back({"", e.what()});
+      }
+    }
+    return out;
+  }
   // The command line an attempt runs, for its provenance.
   virtual std::string command_line(const LaunchRequest& request) const = 0;
   // Waits up to `timeout` for something to happen and returns what did.

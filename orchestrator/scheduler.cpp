@@ -32,6 +32,8 @@ std::string describe_failure(const ExitInfo& exit, const ResultRead& read) {
   } else {
     what = exit.reason.empty() ? "ended" : exit.reason;
   }
+  // A cluster says why beside the status ("out of memory" beside SIGKILL).
+  if ((exit.signal || exit.exit_code) && !exit.reason.empty()) what += " (" + exit.reason + ")";
   if (read.result && !read.result->error.empty()) return what + ": " + read.result->error;
   const std::string line = last_line(exit.log_tail);
   if (!line.empty()) return what + ": " + line;
@@ -192,53 +194,78 @@ void Scheduler::apply_cancels() {
   }
 }
 
+// Claims what the backend can take, then launches it in one batch (a cluster backend submits a
+// scheduling pass as job arrays).
 void Scheduler::launch_queued() {
-  while (!stopping_ && backend_->free_slots() > 0) {
+  std::vector<std::unique_ptr<Active>> batch;
+  std::vector<LaunchRequest> requests;
+  while (!stopping_ && backend_->free_slots() > requests.size()) {
     const auto claim = store_.claim_next(backend_->name());
-    if (!claim) return;
-    launch(*claim);
+    if (!claim) break;
+    auto active = std::make_unique<Active>();
+    active->run_id = claim->run_id;
+    active->attempt = claim->attempt;
+    const RunDirectory dir(runs_root_, claim->run_id);
+    const LaunchRequest request{claim->run_id,
+                                claim->attempt,
+                                dir.path(),
+                                dir.scene_file(),
+                                dir.log_file(claim->attempt),
+                                options_.threads_per_run,
+                                study_of(claim->run_id)};
+    active->command = backend_->command_line(request);
+    try {
+      dir.prepare(claim->scene);
+    } catch (const std::exception& e) {
+      could_not_start(std::move(active), e.what());
+      continue;
+    }
+    batch.push_back(std::move(active));
+    requests.push_back(request);
+  }
+  if (requests.empty()) return;
+  const std::vector<LaunchOutcome> outcomes = backend_->launch_batch(requests);
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    batch[i]->started_at = iso_now();
+    batch[i]->started = std::chrono::steady_clock::now();
+    if (i >= outcomes.size() || !outcomes[i].error.empty()) {
+      could_not_start(std::move(batch[i]),
+                      i < outcomes.size() ? outcomes[i].error : "the backend lost it");
+    } else {
+      started(std::move(batch[i]), outcomes[i].job);
+    }
   }
 }
 
-void Scheduler::launch(const ClaimedRun& claim) {
-  auto active = std::make_unique<Active>();
-  active->run_id = claim.run_id;
-  active->attempt = claim.attempt;
-  active->started_at = iso_now();
-  active->started = std::chrono::steady_clock::now();
-  const RunDirectory dir(runs_root_, claim.run_id);
-  const LaunchRequest request{claim.run_id,
-                              claim.attempt,
-                              dir.path(),
-                              dir.scene_file(),
-                              dir.log_file(claim.attempt),
-                              options_.threads_per_run};
-  active->command = backend_->command_line(request);
+// "name-<study id>" of a study the run belongs to (the first by id, when several share it).
+std::string Scheduler::study_of(const std::string& run_id) {
+  const auto points = store_.points_of_run(run_id);
+  if (points.empty()) return "";
+  const auto study = store_.find_study(points.front().first);
+  return (study ? study->name + "-" : std::string()) + points.front().first;
+}
+
+// Recorded like any attempt that ended: a failure, retried per the policy.
+void Scheduler::could_not_start(std::unique_ptr<Active> active, const std::string& why) {
+  if (active->started_at.empty()) active->started_at = iso_now();
+  active->exit.reason = "could not start: " + why;
   try {
-    dir.prepare(claim.scene);
-    active->job = backend_->launch(request);
-  } catch (const std::exception& e) {
-    // Recorded like any attempt that ended: a failure, retried per the policy.
-    active->exit.reason = std::string("could not start: ") + e.what();
-    try {
-      finish(*active, active->exit);
-    } catch (const std::exception& store_error) {
-      report_error("recording that run " + claim.run_id +
-                   " could not start: " + store_error.what() + " (will try again)");
-      unfinished_.push_back(std::move(active));
-    }
-    notify_changed();
-    return;
+    finish(*active, active->exit);
+  } catch (const std::exception& store_error) {
+    report_error("recording that run " + active->run_id +
+                 " could not start: " + store_error.what() + " (will try again)");
+    unfinished_.push_back(std::move(active));
   }
-  const std::string job = active->job, command = active->command;
-  active_[claim.run_id] = std::move(active);  // tracked before anything else can throw
-  store_.set_job(claim.run_id, claim.attempt, job);
-  emit({SchedulerEvent::Kind::Started,
-        claim.run_id,
-        claim.attempt,
-        RunStatus::Running,
-        {},
-        command});
+  notify_changed();
+}
+
+void Scheduler::started(std::unique_ptr<Active> active, const std::string& job) {
+  active->job = job;
+  const std::string run_id = active->run_id, command = active->command;
+  const int attempt = active->attempt;
+  active_[run_id] = std::move(active);  // tracked before anything else can throw
+  store_.set_job(run_id, attempt, job);
+  emit({SchedulerEvent::Kind::Started, run_id, attempt, RunStatus::Running, {}, command});
   notify_changed();
 }
 

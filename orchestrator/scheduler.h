@@ -85,7 +85,9 @@ class Scheduler {
   void loop();
   void recover();
   void launch_queued();
-  void launch(const ClaimedRun& claim);
+  std::string study_of(const std::string& run_id);
+  void could_not_start(std::unique_ptr<Active> active, const std::string& why);
+  void started(std::unique_ptr<Active> active, const std::string& job);
   void handle(const BackendEvent& event);
   void finish(Active& active, const ExitInfo& exit);
   void flush_progress();

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything twinmix needs to build, test and run on Debian 12. Idempotent: packages already
-# present are skipped, so a second run costs only the dpkg query.
+# present are skipped, so a second run costs only the dpkg query. slurm-wlm and munge are for the
+# single-node cluster of the SLURM backend's tests (scripts/slurm_test_cluster.sh).
 set -euo pipefail
 
 packages=(
@@ -8,6 +9,7 @@ packages=(
   libeigen3-dev libsqlite3-dev sqlite3 nlohmann-json3-dev libhdf5-dev libcpp-httplib-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev clang clang-format libclang-rt-14-dev
   chromium curl
+  slurm-wlm munge
 )
 # Node.js for the dashboard's npm packages and the end-to-end test; Debian's unless one is present.
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)

@@ -1,0 +1,91 @@
+// --backend local|slurm and the options of each, shared by `twinmix study` and `twinmix serve`.
+// With SLURM, --workers is the throttle of each study's job arrays (sbatch --array=...%N): the
+// cluster, not this machine, decides how many run; without it the cluster alone decides.
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "app/commands.h"
+#include "orchestrator/local_backend.h"
+#include "orchestrator/slurm_backend.h"
+
+namespace twinmix::app {
+namespace {
+
+namespace orc = twinmix::orchestrator;
+
+constexpr int kMaxWorkers = 100000;
+constexpr double kMinPollS = 0.05;
+constexpr double kDefaultSlurmPollS = 5;
+
+int workers_flag(const Args& args, int fallback) {
+  const std::string text = flag_value(args, "--workers", std::to_string(fallback));
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || value < 1 || value > kMaxWorkers)
+    throw std::invalid_argument("--workers needs a positive integer");
+  return int(value);
+}
+
+double seconds_flag(const Args& args, const std::string& flag, double fallback) {
+  const std::string text = flag_value(args, flag, "");
+  if (text.empty()) return fallback;
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(value) || value < kMinPollS)
+    throw std::invalid_argument(flag +
+                                " needs a number of seconds >= " + std::to_string(kMinPollS));
+  return value;
+}
+
+BackendChoice local_backend(const Args& args, int threads) {
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = workers_flag(args, std::max(1, cores / threads));
+  orc::LocalBackendOptions local;
+  local.executable = orc::current_executable();
+  local.slots = std::size_t(workers);
+  return {std::make_unique<orc::LocalBackend>(local),
+          std::to_string(workers) + " workers x " + std::to_string(threads) + " threads"};
+}
+
+BackendChoice slurm_backend(const Args& args, int threads) {
+  orc::SlurmBackendOptions slurm;
+  slurm.executable = orc::current_executable();
+  slurm.partition = flag_value(args, "--partition", "");
+  slurm.account = flag_value(args, "--account", "");
+  slurm.throttle = has_flag(args, "--workers") ? workers_flag(args, 1) : 0;
+  const double poll_s = seconds_flag(args, "--slurm-poll-s", kDefaultSlurmPollS);
+  slurm.state_poll = std::chrono::milliseconds(std::lround(poll_s * 1000));
+  slurm.log_poll = std::min(slurm.log_poll, slurm.state_poll);
+  std::string description = "SLURM job arrays, " + std::to_string(threads) + " CPUs per task";
+  if (slurm.throttle > 0) description += ", at most " + std::to_string(slurm.throttle) + " at once";
+  if (!slurm.partition.empty()) description += ", partition " + slurm.partition;
+  if (!slurm.account.empty()) description += ", account " + slurm.account;
+  return {std::make_unique<orc::SlurmBackend>(slurm), description};
+}
+
+}  // namespace
+
+BackendChoice make_backend(const Args& args, int threads) {
+  const std::string backend = flag_value(args, "--backend", "local");
+  if (backend == "local") {
+    for (const char* flag : {"--partition", "--account", "--slurm-poll-s"})
+      if (has_flag(args, flag))
+        throw std::invalid_argument(std::string(flag) + " needs --backend slurm");
+    return local_backend(args, threads);
+  }
+  if (backend == "slurm") return slurm_backend(args, threads);
+  throw std::invalid_argument("--backend is local or slurm, not " + backend);
+}
+
+}  // namespace twinmix::app
