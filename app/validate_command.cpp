@@ -29,8 +29,8 @@ int validate_command(const Args& args) {
       wall == "both" ? std::vector<std::string>{"adami", "monaghan"} : std::vector<std::string>{wall};
 
   if (!json) {
-    std::printf("%-15s %-9s %9s %9s %7s %9s %10s %10s\n", "case", "wall", "dp_mm", "particles",
-                "steps", "wall_s", "L2", "Linf");
+    std::printf("%-15s %-9s %9s %9s %7s %9s %9s %10s %10s\n", "case", "wall", "dp_mm", "particles",
+                "steps", "wall_s", "cpu_s", "L2", "Linf");
   }
   for (const auto& model : models) {
     for (double dp : ladder) {
@@ -38,9 +38,9 @@ int validate_command(const Args& args) {
       if (json) {
         std::cout << r.to_json().dump() << std::endl;
       } else {
-        std::printf("%-15s %-9s %9.5f %9zu %7zu %9.2f %9.3f%% %9.3f%%\n", r.name.c_str(),
+        std::printf("%-15s %-9s %9.5f %9zu %7zu %9.2f %9.2f %9.3f%% %9.3f%%\n", r.name.c_str(),
                     r.wall_model.c_str(), r.dp_mm, r.fluid_particles + r.wall_particles, r.steps,
-                    r.wall_seconds, 100 * r.l2_error, 100 * r.linf_error);
+                    r.wall_seconds, r.cpu_seconds, 100 * r.l2_error, 100 * r.linf_error);
         std::fflush(stdout);
       }
     }

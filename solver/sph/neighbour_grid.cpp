@@ -42,8 +42,8 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
   constexpr std::int64_t kMaxCells = std::int64_t(1) << 31;
   if (ncell >= kMaxCells) throw std::invalid_argument("neighbour grid too large");
 
+  n_cells_ = ncell;
   cell_of_.resize(n);
-  start_.assign(static_cast<std::size_t>(ncell) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     std::int32_t k[3];
     for (int a = 0; a < 3; ++a) {
@@ -52,15 +52,27 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
       k[a] = std::clamp(c, 0, n_[a] - 1);
     }
     cell_of_[i] = k[0] + n_[0] * (k[1] + n_[1] * k[2]);
-    ++start_[cell_of_[i] + 1];
   }
-  for (std::int64_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
-  order_.resize(n);
-  std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-  sx_.resize(n), sy_.resize(n), sz_.resize(n);
+  sort_into(fluid_, 0, ps.n_fluid, ps);
+  sort_into(wall_, ps.n_fluid, n, ps);
+}
+
+// Counting sort of particles first..last-1 by cell, stable.
+void NeighbourGrid::sort_into(SortedCells& cells, std::size_t first, std::size_t last,
+                              const Particles& ps) {
+  cells.start.assign(static_cast<std::size_t>(n_cells_) + 1, 0);
+  for (std::size_t i = first; i < last; ++i) ++cells.start[cell_of_[i] + 1];
+  for (std::int64_t c = 0; c < n_cells_; ++c) cells.start[c + 1] += cells.start[c];
+  const std::size_t n = last - first;
+  cells.order.resize(n);
+  std::vector<std::int32_t> fill(cells.start.begin(), cells.start.end() - 1);
+  for (std::size_t i = first; i < last; ++i) {
+    cells.order[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  cells.sx.resize(n), cells.sy.resize(n), cells.sz.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    sx_[k] = ps.x[order_[k]], sy_[k] = ps.y[order_[k]], sz_[k] = ps.z[order_[k]];
+    const std::uint32_t i = cells.order[k];
+    cells.sx[k] = ps.x[i], cells.sy[k] = ps.y[i], cells.sz[k] = ps.z[i];
   }
 }
 

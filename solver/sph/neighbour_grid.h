@@ -1,10 +1,13 @@
 // Cell-linked list with cells of half the interaction radius, numbered x-fastest, so that the
-// 5 x 5 x 5 stencil around a particle is 25 runs of contiguous cells. The grid keeps a copy of the
-// positions in cell order, which the distance tests stream through.
+// 5 x 5 x 5 stencil around a particle is 25 runs of contiguous cells. Fluid and wall particles are
+// sorted into two separate copies of the cells, each with its positions in cell order, which the
+// distance tests stream through: a pass that needs only the fluid (the wall extrapolation) never
+// tests a wall particle, and a gather fills each list from its own copy.
 //
 // Every particle visits the runs of its stencil in one fixed order and the particles of a run in
-// cell order (ascending index within a cell), so each particle's sums are accumulated in the same
-// order whatever the number of threads: results are bit-for-bit reproducible.
+// cell order (ascending index within a cell), fluid before walls, so each particle's sums are
+// accumulated in the same order whatever the number of threads: results are bit-for-bit
+// reproducible.
 #pragma once
 
 #include <algorithm>
@@ -37,6 +40,7 @@ struct NeighbourList {
     }
   };
   Part fluid, wall;
+  std::vector<std::uint32_t> hits;  // scratch: slots of the candidates within the radius
 };
 
 class NeighbourGrid {
@@ -48,94 +52,106 @@ class NeighbourGrid {
   void build(const Particles& particles, const Domain& domain, double radius);
 
   // Calls f(j, dx, dy, dz, r2) for every particle j != i within the radius of particle i, where
-  // (dx, dy, dz) = r_i - r_j (minimum image) and r2 its squared length.
+  // (dx, dy, dz) = r_i - r_j (minimum image) and r2 its squared length: the fluid first, then
+  // the walls.
   template <class F>
   void for_each_neighbour(const Particles& ps, std::size_t i, F&& f) const {
-    const double xi = ps.x[i], yi = ps.y[i], zi = ps.z[i];
-    const std::int32_t c = cell_of_[i];
-    const std::int32_t cx = c % n_[0], cy = (c / n_[0]) % n_[1], cz = c / (n_[0] * n_[1]);
-    for (int oz = -kReach; oz <= kReach; ++oz) {
-      double shift_z;
-      const std::int32_t kz = neighbour_index(2, cz + oz, shift_z);
-      if (kz < 0) continue;
-      for (int oy = -kReach; oy <= kReach; ++oy) {
-        double shift_y;
-        const std::int32_t ky = neighbour_index(1, cy + oy, shift_y);
-        if (ky < 0) continue;
-        const std::int32_t row = n_[0] * (ky + n_[1] * kz);
-        Segment seg[2];
-        const int segments = row_segments(cx, seg);
-        const double ry = yi + shift_y, rz = zi + shift_z;
-        for (int s = 0; s < segments; ++s) {
-          const double rx = xi + seg[s].shift;
-          const std::int32_t end = start_[row + seg[s].last + 1];
-          for (std::int32_t k = start_[row + seg[s].first]; k < end; ++k) {
-            const double dx = rx - sx_[k], dy = ry - sy_[k], dz = rz - sz_[k];
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            if (r2 < radius2_ && order_[k] != i) f(std::size_t(order_[k]), dx, dy, dz, r2);
-          }
-        }
-      }
-    }
+    for_each_fluid_neighbour(ps, i, f);
+    visit(wall_, ps, i, f);
+  }
+  // The same, over the fluid neighbours only.
+  template <class F>
+  void for_each_fluid_neighbour(const Particles& ps, std::size_t i, F&& f) const {
+    visit(fluid_, ps, i, f);
   }
 
   // Fills `out` with the neighbours of particle i, in the order for_each_neighbour visits them.
-  // Branch-free compaction: every candidate is written, and the counts advance only on a hit, so
-  // the 27 % hit rate of the stencil costs no branch mispredictions.
   void gather(const Particles& ps, std::size_t i, NeighbourList& out) const {
-    NeighbourList::Part& fl = out.fluid;
-    NeighbourList::Part& wl = out.wall;
-    fl.n = 0, wl.n = 0;
-    const std::uint32_t self = static_cast<std::uint32_t>(i);
-    const std::uint32_t n_fluid = static_cast<std::uint32_t>(ps.n_fluid);
-    const double xi = ps.x[i], yi = ps.y[i], zi = ps.z[i];
-    const std::int32_t c = cell_of_[i];
-    const std::int32_t cx = c % n_[0], cy = (c / n_[0]) % n_[1], cz = c / (n_[0] * n_[1]);
-    for (int oz = -kReach; oz <= kReach; ++oz) {
-      double shift_z;
-      const std::int32_t kz = neighbour_index(2, cz + oz, shift_z);
-      if (kz < 0) continue;
-      for (int oy = -kReach; oy <= kReach; ++oy) {
-        double shift_y;
-        const std::int32_t ky = neighbour_index(1, cy + oy, shift_y);
-        if (ky < 0) continue;
-        const std::int32_t row = n_[0] * (ky + n_[1] * kz);
-        Segment seg[2];
-        const int segments = row_segments(cx, seg);
-        const double ry = yi + shift_y, rz = zi + shift_z;
-        for (int s = 0; s < segments; ++s) {
-          const double rx = xi + seg[s].shift;
-          const std::int32_t begin = start_[row + seg[s].first], end = start_[row + seg[s].last + 1];
-          const std::size_t span = static_cast<std::size_t>(end - begin);
-          while (fl.n + span > fl.j.size()) fl.grow();
-          while (wl.n + span > wl.j.size()) wl.grow();
-          std::size_t nf = fl.n, nw = wl.n;
-          for (std::int32_t k = begin; k < end; ++k) {
-            const double dx = rx - sx_[k], dy = ry - sy_[k], dz = rz - sz_[k];
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            const std::uint32_t j = order_[k];
-            const bool hit = (r2 < radius2_) & (j != self);
-            const bool is_fluid = j < n_fluid;
-            fl.j[nf] = j, fl.dx[nf] = dx, fl.dy[nf] = dy, fl.dz[nf] = dz, fl.r2[nf] = r2;
-            wl.j[nw] = j, wl.dx[nw] = dx, wl.dy[nw] = dy, wl.dz[nw] = dz, wl.r2[nw] = r2;
-            nf += hit & is_fluid;
-            nw += hit & !is_fluid;
-          }
-          fl.n = nf, wl.n = nw;
-        }
-      }
-    }
+    gather_part(fluid_, ps, i, out.fluid, out.hits);
+    gather_part(wall_, ps, i, out.wall, out.hits);
   }
 
   std::array<std::int32_t, 3> cells() const { return n_; }
-  // Particle indices in cell order (fluid and walls mixed).
-  const std::vector<std::uint32_t>& cell_order() const { return order_; }
+  // Fluid particle indices in cell order.
+  const std::vector<std::uint32_t>& fluid_cell_order() const { return fluid_.order; }
 
  private:
   struct Segment {
     std::int32_t first, last;  // cell range along x within the row, inclusive
     double shift;              // periodic image offset added to x_i
   };
+  // One kind of particle (fluid or wall) sorted by cell.
+  struct SortedCells {
+    std::vector<std::int32_t> start;   // first slot of each cell, plus an end marker
+    std::vector<std::uint32_t> order;  // particle indices sorted by cell, stable
+    std::vector<double> sx, sy, sz;    // positions in cell order
+  };
+
+  void sort_into(SortedCells& cells, std::size_t first, std::size_t last, const Particles& ps);
+
+  // Calls run(begin, end, rx, ry, rz) for the runs of slots of `cells` in the stencil of
+  // particle i, with (rx, ry, rz) the position of i shifted to the run's periodic image.
+  template <class Run>
+  void for_each_run(const SortedCells& cells, const Particles& ps, std::size_t i, Run&& run) const {
+    const std::int32_t c = cell_of_[i];
+    const std::int32_t cx = c % n_[0], cy = (c / n_[0]) % n_[1], cz = c / (n_[0] * n_[1]);
+    for (int oz = -kReach; oz <= kReach; ++oz) {
+      double shift_z;
+      const std::int32_t kz = neighbour_index(2, cz + oz, shift_z);
+      if (kz < 0) continue;
+      for (int oy = -kReach; oy <= kReach; ++oy) {
+        double shift_y;
+        const std::int32_t ky = neighbour_index(1, cy + oy, shift_y);
+        if (ky < 0) continue;
+        const std::int32_t row = n_[0] * (ky + n_[1] * kz);
+        Segment seg[2];
+        const int segments = row_segments(cx, seg);
+        for (int s = 0; s < segments; ++s) {
+          run(cells.start[row + seg[s].first], cells.start[row + seg[s].last + 1],
+              ps.x[i] + seg[s].shift, ps.y[i] + shift_y, ps.z[i] + shift_z);
+        }
+      }
+    }
+  }
+
+  template <class F>
+  void visit(const SortedCells& cells, const Particles& ps, std::size_t i, F& f) const {
+    for_each_run(cells, ps, i, [&](std::int32_t begin, std::int32_t end, double rx, double ry, double rz) {
+      for (std::int32_t k = begin; k < end; ++k) {
+        const double dx = rx - cells.sx[k], dy = ry - cells.sy[k], dz = rz - cells.sz[k];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 < radius2_ && cells.order[k] != i) f(std::size_t(cells.order[k]), dx, dy, dz, r2);
+      }
+    });
+  }
+
+  // Two phases per run: a branch-free scan that writes every candidate's slot and advances only
+  // on a hit (the 27 % hit rate of the stencil costs no branch mispredictions and one store per
+  // candidate), then the hits' separations into the list.
+  void gather_part(const SortedCells& cells, const Particles& ps, std::size_t i,
+                   NeighbourList::Part& out, std::vector<std::uint32_t>& hits) const {
+    out.n = 0;
+    const std::uint32_t self = static_cast<std::uint32_t>(i);
+    for_each_run(cells, ps, i, [&](std::int32_t begin, std::int32_t end, double rx, double ry, double rz) {
+      const std::size_t span = static_cast<std::size_t>(end - begin);
+      if (hits.size() < span) hits.resize(std::max<std::size_t>(2 * span, 64));
+      std::size_t n = 0;
+      for (std::int32_t k = begin; k < end; ++k) {
+        const double dx = rx - cells.sx[k], dy = ry - cells.sy[k], dz = rz - cells.sz[k];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        hits[n] = static_cast<std::uint32_t>(k);
+        n += (r2 < radius2_) & (cells.order[k] != self);
+      }
+      while (out.n + n > out.j.size()) out.grow();
+      for (std::size_t h = 0; h < n; ++h) {
+        const std::uint32_t k = hits[h];
+        const double dx = rx - cells.sx[k], dy = ry - cells.sy[k], dz = rz - cells.sz[k];
+        const std::size_t m = out.n++;
+        out.j[m] = cells.order[k], out.dx[m] = dx, out.dy[m] = dy, out.dz[m] = dz;
+        out.r2[m] = dx * dx + dy * dy + dz * dz;
+      }
+    });
+  }
 
   // Cell index along an axis for a stencil offset, and the periodic image shift; -1 if outside.
   std::int32_t neighbour_index(int axis, std::int32_t k, double& shift) const {
@@ -172,11 +188,10 @@ class NeighbourGrid {
   std::array<double, 3> lo_{};
   std::array<double, 3> cell_size_{};
   std::array<std::int32_t, 3> n_{1, 1, 1};
+  std::int64_t n_cells_ = 0;
   double radius2_ = 0;
   std::vector<std::int32_t> cell_of_;  // cell of each particle
-  std::vector<std::int32_t> start_;    // first slot of each cell in order_, plus an end marker
-  std::vector<std::uint32_t> order_;   // particle indices sorted by cell, stable
-  std::vector<double> sx_, sy_, sz_;   // positions in cell order
+  SortedCells fluid_, wall_;
 };
 
 }  // namespace twinmix::sph

@@ -66,12 +66,7 @@ void Simulation::evaluate_accelerations() {
 }
 
 void Simulation::sort_fluid_by_cell() {
-  std::vector<std::uint32_t> old_index;
-  old_index.reserve(particles_.n_fluid);
-  for (std::uint32_t j : grid_.cell_order()) {
-    if (particles_.is_fluid(j)) old_index.push_back(j);
-  }
-  particles_.reorder_fluid(old_index);
+  particles_.reorder_fluid(grid_.fluid_cell_order());
 }
 
 void Simulation::kick(double dt) {

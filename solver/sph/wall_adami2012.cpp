@@ -10,8 +10,7 @@ void extrapolate_walls_adami(Particles& ps, const NeighbourGrid& grid, const Con
     const std::size_t i = ps.n_fluid + w;
     double sum_w = 0, sum_pw = 0;
     Vec3 sum_rho_r_w = Vec3::Zero(), sum_v_w = Vec3::Zero();
-    grid.for_each_neighbour(ps, i, [&](std::size_t f, double dx, double dy, double dz, double r2) {
-      if (!ps.is_fluid(f)) return;
+    grid.for_each_fluid_neighbour(ps, i, [&](std::size_t f, double dx, double dy, double dz, double r2) {
       const double W = k.kernel.value(std::sqrt(r2));
       sum_w += W;
       sum_pw += ps.p[f] * W;

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <stdexcept>
 
@@ -55,6 +56,7 @@ json CaseResult::to_json() const {
           {"steps", steps},
           {"end_time_s", end_time_s},
           {"wall_seconds", wall_seconds},
+          {"cpu_seconds", cpu_seconds},
           {"threads", threads},
           {"l2_error", l2_error},
           {"linf_error", linf_error},
@@ -107,6 +109,7 @@ CaseResult run_case(const std::string& name, double dp_mm, const std::string& wa
   sph::Setup setup = sc.geometry.element == "channel" ? build_channel(sc) : build_annulus(sc);
 
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   sph::Simulation sim(sc, std::move(setup));
   while (sim.time() < sc.time.end_s) sim.step(sc.time.end_s);
   const double seconds =
@@ -130,6 +133,7 @@ CaseResult run_case(const std::string& name, double dp_mm, const std::string& wa
   r.steps = sim.steps();
   r.end_time_s = sim.time();
   r.wall_seconds = seconds;
+  r.cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   r.l2_error = std::sqrt(err2 / ref2);
   r.linf_error = err_max / ref_max;
   r.max_density_deviation = rho_dev;

@@ -17,6 +17,9 @@ struct CaseResult {
   std::size_t steps = 0;
   double end_time_s = 0;
   double wall_seconds = 0;
+  // CPU time of the whole process over the run (all threads): on a shared machine it is the figure
+  // that load does not inflate.
+  double cpu_seconds = 0;
   double l2_error = 0;    // sqrt(sum |v - v_exact|^2 / sum |v_exact|^2) over fluid particles
   double linf_error = 0;  // max |v - v_exact| / max |v_exact|
   double max_density_deviation = 0;  // max |rho / rho0 - 1| at the end
