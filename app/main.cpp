@@ -17,14 +17,17 @@ commands:
   geometry SCENE.json [--json] [--svg FILE] [--export FILE]
                           the extruder geometry report, a cross-section picture, particles to HDF5
   study SPEC.json --db FILE [--tier NAME] [--workers N] [--threads-per-run M] [--dry-run]
-                          expand a study into runs, run them, store the results in SQLite
+        [--backend local|slurm] [--partition P] [--account A] [--runs-dir DIR]
+                          expand a study into runs, run them (local workers or a SLURM job
+                          array, docs/cluster.md), store the results in SQLite
   study explain RUN_ID --db FILE
                           what went into a run id
   export --db FILE --study ID --format csv|json
   trends --db FILE [--tier T] [--json]
                           the paper's published trends, claim by claim, on the stored results
   serve --db FILE [--host H] [--port P] [--workers N] [--token T] [--web DIR]
-                          the HTTP API and dashboard, with local workers
+        [--backend local|slurm] [--partition P] [--account A] [--runs-dir DIR]
+                          the HTTP API and dashboard, with local workers or SLURM
   bench [--scene FILE] [--dp MM,MM,...] [--steps N] [--repeats R] [--threads N] [--json]
                           throughput of the SPH step (default: the kneading block at 3, 1.5, 0.75 mm)
   scene --doc             the scene parameter table (Markdown)
