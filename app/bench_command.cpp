@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -44,6 +45,12 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 // Mean number of neighbours (fluid and wall) within the kernel support of a fluid particle.
 double neighbours_per_fluid_particle(const sph::Simulation& sim) {
   const sph::Particles& ps = sim.particles();
@@ -67,12 +74,14 @@ json measure(const BenchOptions& o, double dp_mm) {
   sph::Simulation sim(r.scene, run::build_setup(r.scene));
   const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (int s = 0; s < o.warmup_steps; ++s) sim.step(1e30);
-  std::vector<double> seconds_per_step;
+  std::vector<double> seconds_per_step, cpu_seconds_per_step;
   for (int rep = 0; rep < o.repeats; ++rep) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_seconds();
     for (int s = 0; s < o.steps; ++s) sim.step(1e30);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     seconds_per_step.push_back(wall / o.steps);
+    cpu_seconds_per_step.push_back((process_cpu_seconds() - cpu_start) / o.steps);
   }
   const double step_s = median(seconds_per_step);
   const double n_fluid = double(sim.particles().n_fluid), n_wall = double(sim.particles().n_wall());
@@ -84,6 +93,8 @@ json measure(const BenchOptions& o, double dp_mm) {
           {"neighbours_per_particle", neighbours},
           {"setup_s", setup_s},
           {"seconds_per_step_median", step_s},
+          // All threads' CPU time: on a shared machine the figure that others' load inflates least.
+          {"cpu_seconds_per_step_median", median(cpu_seconds_per_step)},
           {"seconds_per_step_min", *std::min_element(seconds_per_step.begin(), seconds_per_step.end())},
           {"seconds_per_step_max", *std::max_element(seconds_per_step.begin(), seconds_per_step.end())},
           {"fluid_particle_steps_per_s", n_fluid / step_s},
@@ -160,8 +171,8 @@ int bench_command(const Args& args) {
   const BenchOptions o = parse_options(args);
   const bool as_json = has_flag(args, "--json");
   if (!as_json) {
-    std::printf("%7s %9s %9s %7s %6s %9s %12s %12s %12s %9s\n", "dp_mm", "fluid", "wall", "threads",
-                "nbrs", "ms/step", "fluid pst/s", "all pst/s", "pairs/s", "B/part");
+    std::printf("%7s %9s %9s %7s %6s %9s %9s %12s %12s %12s %9s\n", "dp_mm", "fluid", "wall",
+                "threads", "nbrs", "ms/step", "cpu ms", "fluid pst/s", "all pst/s", "pairs/s", "B/part");
   }
   for (double dp : o.dp_mm) {
     const json r = measure_in_child(o, dp);
@@ -169,10 +180,11 @@ int bench_command(const Args& args) {
       std::cout << r.dump() << std::endl;
       continue;
     }
-    std::printf("%7.3f %9zu %9zu %7d %6.1f %9.2f %12.4g %12.4g %12.4g %9.0f\n", dp,
+    std::printf("%7.3f %9zu %9zu %7d %6.1f %9.2f %9.2f %12.4g %12.4g %12.4g %9.0f\n", dp,
                 r["fluid_particles"].get<std::size_t>(), r["wall_particles"].get<std::size_t>(),
                 r["threads"].get<int>(), r["neighbours_per_particle"].get<double>(),
                 1e3 * r["seconds_per_step_median"].get<double>(),
+                1e3 * r["cpu_seconds_per_step_median"].get<double>(),
                 r["fluid_particle_steps_per_s"].get<double>(), r["all_particle_steps_per_s"].get<double>(),
                 r["pair_interactions_per_s"].get<double>(), r["peak_rss_bytes_per_particle"].get<double>());
     std::fflush(stdout);

@@ -51,7 +51,7 @@ void BM_Step(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_NeighbourGrid)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FluidRates)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Step)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_NeighbourGrid)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FluidRates)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Step)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

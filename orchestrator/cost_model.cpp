@@ -8,8 +8,10 @@
 
 namespace twinmix::orchestrator {
 
-double estimate_core_seconds(std::size_t particles, double steps) {
-  return double(particles) * steps * kPlaceholderSecondsPerParticleStep;
+double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps) {
+  const double per_step = double(fluid_particles) * kCoreSecondsPerFluidParticleStep +
+                          double(wall_particles) * kCoreSecondsPerWallParticleStep;
+  return steps * per_step + double(fluid_particles + wall_particles) * kCoreSecondsPerParticleSetup;
 }
 
 CostEstimate estimate_cost(const nlohmann::json& resolved_scene) {
@@ -27,7 +29,7 @@ CostEstimate estimate_cost(const nlohmann::json& resolved_scene) {
     out.particles_wall = setup.particles.n_wall();
     out.time_step_s = sph::stable_time_step(setup.particles, constants);
     if (out.time_step_s > 0) out.steps = std::ceil(resolution.scene.time.end_s / out.time_step_s);
-    out.core_seconds = estimate_core_seconds(setup.particles.size(), out.steps);
+    out.core_seconds = estimate_core_seconds(out.particles_fluid, out.particles_wall, out.steps);
   } catch (const std::exception& e) {
     out.error = e.what();
   }

@@ -1,8 +1,8 @@
-// What a run will cost, for `twinmix study --dry-run` (and later for cluster time limits).
-// The particle count and the time step come from the solver itself (run::build_setup, the stable
-// step at t = 0); the cost per particle-step is a PLACEHOLDER constant: the performance engineer
-// replaces estimate_core_seconds() with a measured model. Building the setup of a paper-resolution
-// scene takes seconds, so this is for dry runs, not for every submission.
+// What a run will cost, for `twinmix study --dry-run` and the SLURM time limits.
+// The particle counts and the time step come from the solver itself (run::build_setup, the stable
+// step at t = 0); the cost per particle-step was measured with `twinmix bench --threads 1` on this
+// machine (docs/performance.md, "Cost model"). Building the setup of a paper-resolution scene
+// takes seconds, so this is for dry runs, not for every submission.
 #pragma once
 
 #include <cstddef>
@@ -19,10 +19,16 @@ struct CostEstimate {
   std::string error;        // when the setup could not be built
 };
 
-// Placeholder: seconds of one core per particle per step.
-constexpr double kPlaceholderSecondsPerParticleStep = 1e-6;
+// One core's seconds per step, per fluid particle (continuity and momentum passes, integration)
+// and per wall particle (placement, neighbour sort, the adami extrapolation), and per particle
+// for building the setup (geometry, sampling, layers): least squares over `twinmix bench
+// --threads 1` at dp 4, 3, 2.5, 2 mm on the kneading block (docs/performance.md).
+constexpr double kCoreSecondsPerFluidParticleStep = 4.0e-6;
+constexpr double kCoreSecondsPerWallParticleStep = 1.3e-6;
+constexpr double kCoreSecondsPerParticleSetup = 35e-6;
 
-double estimate_core_seconds(std::size_t particles, double steps);
+// steps x (fluid and wall particle costs) + setup, in seconds of one core.
+double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps);
 
 CostEstimate estimate_cost(const nlohmann::json& resolved_scene);
 

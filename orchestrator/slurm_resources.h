@@ -15,8 +15,9 @@ namespace twinmix::orchestrator {
 constexpr double kPlaceholderBytesPerParticle = 8192;
 constexpr std::int64_t kBaseMemoryMb = 512;
 // The time limit is this many times the estimated wall time, and at least kMinTimeLimitMin. The
-// placeholder cost model underestimates: a smoke-tier kneading run took 5.4 us per particle-step
-// on one core of the test machine, against its 1 us.
+// cost model is measured on an idle core (docs/performance.md); a node shared with other jobs
+// was seen to take twice as long, and a run killed at its limit loses everything, so the margin
+// is generous.
 constexpr double kTimeLimitMargin = 10.0;
 constexpr std::int64_t kMinTimeLimitMin = 10;
 

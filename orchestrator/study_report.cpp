@@ -93,8 +93,9 @@ std::string dry_run_table(const ExpandedStudy& study, const std::vector<CostEsti
     if (state != "completed" && state != "unstable") to_run += c.core_seconds;
   }
   out << "estimated cost: " << general(total) << " core-s in all, " << general(to_run)
-      << " core-s still to run (placeholder model: particles x steps x "
-      << kPlaceholderSecondsPerParticleStep << " s)\n";
+      << " core-s still to run (measured model, docs/performance.md: steps x (fluid x "
+      << kCoreSecondsPerFluidParticleStep << " + wall x " << kCoreSecondsPerWallParticleStep
+      << ") s + setup)\n";
   return out.str();
 }
 

@@ -98,7 +98,9 @@ json case_scene(const std::string& name, double dp_mm, const std::string& wall_m
 }
 
 std::vector<double> default_ladder(const std::string& name) {
-  if (name == "poiseuille" || name == "couette") return {0.1, 0.05, 0.025};
+  // H/10, H/15, H/20: below H/20 the adami Poiseuille error sits on a 0.15 % floor of the wall
+  // treatment (docs/validation.md), so finer levels cost minutes and show nothing new.
+  if (name == "poiseuille" || name == "couette") return {0.1, 1.0 / 15, 0.05};
   return {1.0 / 8, 1.0 / 11, 1.0 / 14};
 }
 
