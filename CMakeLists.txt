@@ -20,6 +20,18 @@ if(TWINMIX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (tests/fuzz): clang only. The whole tree is instrumented for coverage and built
+# with AddressSanitizer + UndefinedBehaviorSanitizer, so that a finding is a crash the fuzzer sees.
+option(TWINMIX_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+set(TWINMIX_LIBFUZZER OFF)
+if(TWINMIX_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(TWINMIX_LIBFUZZER ON)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(TWINMIX_FUZZ)
+  message(STATUS "TWINMIX_FUZZ needs clang: the fuzz corpus is replayed by a plain main instead")
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "app/commands.h"
+#include "solver/run/run.h"
 #include "solver/scene/parameter.h"
 
 namespace twinmix::app {
@@ -22,11 +23,14 @@ int scene_command(const Args& args) {
   if (!in) throw std::runtime_error("cannot read " + file);
   std::stringstream text;
   text << in.rdbuf();
-  const scene::Resolution r = scene::resolve_text(text.str());
+  // The checks of the geometry too (periodicity, radii): a scene that --check passes must run.
+  scene::Resolution r = scene::resolve_text(text.str());
+  if (r.ok()) r = run::validate_scene(r.scene.resolved);
   if (!r.ok()) {
     std::cerr << scene::format_errors(r.errors);
     return 1;
   }
+  for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
   std::cout << r.scene.resolved.dump(2) << "\n";
   return 0;
 }

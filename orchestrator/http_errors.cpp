@@ -30,6 +30,8 @@ std::string default_error_message(int status) {
       return "request body too large";
     case 414:
       return "request URI too long";
+    case 415:
+      return "unsupported media type: send Content-Type: application/json";
     case 500:
       return "internal error";
     case 501:

@@ -2,6 +2,7 @@
 
 #include <sys/socket.h>
 
+#include <cctype>
 #include <chrono>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 #include "orchestrator/http_security.h"
 #include "orchestrator/http_static.h"
 #include "orchestrator/study.h"
+#include "solver/scene/json_text.h"
 
 namespace twinmix::orchestrator {
 namespace {
@@ -28,35 +30,21 @@ bool is_hex_id(const std::string& id) {
   return !id.empty() && id.size() <= 64 && id.find_first_not_of("0123456789abcdef") == std::string::npos;
 }
 
-struct ParsedBody {
-  json value;
-  std::string error;
-};
+// Only application/json: a browser sends text/plain or a form to any site without asking (no
+// CORS preflight), so accepting those would let any web page submit studies to a loopback
+// service that has no token.
+bool is_json_content_type(const std::string& value) {
+  std::string type = value.substr(0, value.find(';'));
+  const auto first = type.find_first_not_of(" \t"), last = type.find_last_not_of(" \t");
+  type = first == std::string::npos ? "" : type.substr(first, last - first + 1);
+  for (char& c : type) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return type == "application/json";
+}
 
 // Parses a request body as JSON with bounded nesting; syntax errors are values.
-ParsedBody parse_body(const std::string& body) {
-  ParsedBody out;
-  if (body.empty()) {
-    out.error = "the request body is empty; send a JSON study";
-    return out;
-  }
-  bool too_deep = false;
-  const json::parser_callback_t limit_depth = [&too_deep](int depth, json::parse_event_t,
-                                                          json&) {
-    if (depth > HttpOptions::kMaxJsonDepth) too_deep = true;
-    return !too_deep;
-  };
-  try {
-    out.value = json::parse(body, limit_depth);
-  } catch (const json::exception& e) {
-    out.error = std::string("malformed JSON: ") + e.what();
-    return out;
-  }
-  if (too_deep) {
-    out.value = nullptr;
-    out.error = "JSON nested deeper than " + std::to_string(HttpOptions::kMaxJsonDepth) + " levels";
-  }
-  return out;
+scene::JsonText parse_body(const std::string& body) {
+  if (body.empty()) return {nullptr, "the request body is empty; send a JSON study"};
+  return scene::parse_json_text(body);
 }
 
 json submit_json(const SubmitOutcome& o) {
@@ -189,7 +177,11 @@ std::optional<StudyRecord> HttpService::find_study(const std::string& id_or_name
 }
 
 void HttpService::submit_study(const Request& req, Response& res) {
-  const ParsedBody body = parse_body(req.body);
+  if (!is_json_content_type(req.get_header_value("Content-Type")))
+    return send_error(res, 415,
+                      "Content-Type must be application/json, got \"" +
+                          req.get_header_value("Content-Type").substr(0, kMaxIdLength) + "\"");
+  const scene::JsonText body = parse_body(req.body);
   if (!body.error.empty())
     return send_error(res, 400, body.error,
                       json::array({{{"path", ""}, {"reason", body.error}}}));

@@ -17,6 +17,7 @@
 #include <atomic>
 
 #include "orchestrator/http_events.h"
+#include "orchestrator/http_in_process.h"
 #include "orchestrator/scheduler.h"
 #include "orchestrator/store.h"
 
@@ -31,7 +32,6 @@ struct HttpOptions {
   // Enough for a hundred polling clients plus open event streams, each holding a thread while
   // its connection is kept alive.
   static constexpr std::size_t kDefaultThreads = 128;
-  static constexpr int kMaxJsonDepth = 64;
 
   std::string host = "127.0.0.1";
   int port = 8080;  // 0: any free port (see HttpService::port())
@@ -62,6 +62,9 @@ class HttpService {
   int port() const { return port_; }
   // Feed it from the Scheduler's listener.
   EventHub& events() { return events_; }
+  // Answers one raw HTTP request in memory, through the same routes as the socket (no start()
+  // needed): the fuzzer and the reliability tests use it.
+  std::string answer(const std::string& raw_request) { return server_.answer(raw_request); }
 
  private:
   void routes();
@@ -82,7 +85,7 @@ class HttpService {
   mutable std::atomic<std::size_t> next_reader_{0};
   HttpOptions options_;
   EventHub events_;
-  httplib::Server server_;
+  InProcessServer server_;
   std::thread thread_;
   int port_ = 0;
   int listen_fd_ = -1;

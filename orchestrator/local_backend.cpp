@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -126,6 +127,9 @@ std::string LocalBackend::launch(const LaunchRequest& request) {
     if (null_fd >= 0) ::close(null_fd);
     throw BackendError("cannot create the child's pipes: " + error);
   }
+  rlimit memory_limit{RLIM_INFINITY, RLIM_INFINITY};
+  if (options_.memory_limit_bytes > 0)
+    memory_limit.rlim_cur = memory_limit.rlim_max = rlim_t(options_.memory_limit_bytes);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -143,6 +147,7 @@ std::string LocalBackend::launch(const LaunchRequest& request) {
     ::signal(SIGPIPE, SIG_DFL);
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
+    if (memory_limit.rlim_cur != RLIM_INFINITY) ::setrlimit(RLIMIT_AS, &memory_limit);
     ::dup2(null_fd, 0);
     ::dup2(log_fd, 1);
     ::dup2(out[1], 2);

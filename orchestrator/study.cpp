@@ -9,6 +9,7 @@
 #include "orchestrator/run_identity.h"
 #include "orchestrator/sha256.h"
 #include "solver/run/run.h"
+#include "solver/scene/json_text.h"
 
 namespace twinmix::orchestrator {
 namespace {
@@ -184,16 +185,14 @@ ExpandedStudy expand_study(const json& spec_json, const std::string& tier) {
 }
 
 ExpandedStudy expand_study_text(const std::string& text, const std::string& tier) {
-  json spec;
-  try {
-    spec = json::parse(text);
-  } catch (const json::parse_error& e) {
+  const scene::JsonText parsed = scene::parse_json_text(text);
+  if (!parsed.ok()) {
     ExpandedStudy out;
     out.tier = tier;
-    out.errors.push_back({"", "", std::string("malformed JSON: ") + e.what(), {}});
+    out.errors.push_back({"", "", parsed.error, {}});
     return out;
   }
-  return expand_study(spec, tier);
+  return expand_study(parsed.value, tier);
 }
 
 }  // namespace twinmix::orchestrator

@@ -39,3 +39,27 @@ if(TWINMIX_NODE)
                    $<TARGET_FILE:twinmix> ${CMAKE_SOURCE_DIR})
   set_tests_properties(e2e_dashboard PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 240)
 endif()
+
+# Fuzz targets (tests/fuzz/<name>_fuzzer.cpp) and the replay of their corpus
+# (tests/fuzz/corpus/<name>/, label fuzz). With clang and TWINMIX_FUZZ the target is a libFuzzer
+# binary that the test runs over the corpus (-runs=0); otherwise a plain main feeds every corpus
+# file to the same LLVMFuzzerTestOneInput, so the GCC and sanitizer builds replay it too.
+file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzzer.cpp)
+foreach(source ${fuzz_sources})
+  get_filename_component(fuzzer ${source} NAME_WE)
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${fuzzer})
+  if(TWINMIX_LIBFUZZER)
+    add_executable(${fuzzer} ${source})
+    target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer)
+    add_test(NAME fuzz_${fuzzer} COMMAND ${fuzzer} -runs=0 ${corpus})
+  else()
+    add_executable(${fuzzer} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.cpp)
+    add_test(NAME fuzz_${fuzzer} COMMAND ${fuzzer} ${corpus})
+  endif()
+  target_link_libraries(${fuzzer} PRIVATE twinmix_orchestrator)
+  target_compile_definitions(${fuzzer} PRIVATE TWINMIX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set_tests_properties(fuzz_${fuzzer} PROPERTIES LABELS fuzz TIMEOUT 300)
+endforeach()
+
+# Bad input and faults through the real program and the real store (docs/reliability.md).
+twinmix_test_binary(reliability twinmix_orchestrator)

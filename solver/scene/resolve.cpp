@@ -3,6 +3,7 @@
 #include <set>
 #include <sstream>
 
+#include "solver/scene/json_text.h"
 #include "solver/scene/parameter.h"
 
 namespace twinmix::scene {
@@ -164,15 +165,13 @@ Resolution resolve(const json& user) {
 }
 
 Resolution resolve_text(const std::string& text) {
-  json user;
-  try {
-    user = json::parse(text);
-  } catch (const json::exception& e) {  // syntax errors, and numbers beyond double range
+  const JsonText parsed = parse_json_text(text);
+  if (!parsed.ok()) {
     Resolution out;
-    out.errors.push_back({"", std::string("malformed JSON: ") + e.what()});
+    out.errors.push_back({"", parsed.error});
     return out;
   }
-  return resolve(user);
+  return resolve(parsed.value);
 }
 
 std::string format_errors(const std::vector<Error>& errors) {

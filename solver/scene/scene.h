@@ -112,7 +112,8 @@ struct Resolution {
 // range; fills every default. Never throws on bad input.
 Resolution resolve(const nlohmann::json& user);
 
-// Parses text as JSON and resolves it; a JSON syntax error becomes an Error with path "".
+// Parses text as JSON (parse_json_text: bounded nesting) and resolves it; a JSON syntax error
+// becomes an Error with path "".
 Resolution resolve_text(const std::string& text);
 
 std::string format_errors(const std::vector<Error>& errors);
