@@ -93,14 +93,11 @@ class Service {
   std::unique_ptr<orc::HttpService> service_;
 };
 
+// Destroyed at exit, and the temporary database with it.
 std::unique_ptr<Service>& service() {
   static std::unique_ptr<Service> s;
   return s;
 }
-
-struct Cleanup {
-  ~Cleanup() { service().reset(); }  // the temporary database goes with the process
-} cleanup;
 
 }  // namespace
 

@@ -107,9 +107,10 @@ Answer run_http(const Server& server, const BadInput& c) {
 void expect_path_and_reason(const BadInput& c, const Answer& a) {
   EXPECT_EQ(a.outcome, c.outcome) << c.what << ": " << a.message;
   const std::string where = c.path + ": ";
-  if (!c.path.empty())
+  if (!c.path.empty()) {
     EXPECT_NE(a.message.find(where), std::string::npos)
-      << c.what << ": the error does not name " << c.path << ":\n" << a.message;
+        << c.what << ": the error does not name " << c.path << ":\n" << a.message;
+  }
   EXPECT_NE(a.message.find(c.reason), std::string::npos)
       << c.what << ": the error does not give the reason \"" << c.reason << "\":\n" << a.message;
 }
