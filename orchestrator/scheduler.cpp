@@ -200,7 +200,15 @@ void Scheduler::launch_queued() {
   std::vector<std::unique_ptr<Active>> batch;
   std::vector<LaunchRequest> requests;
   while (!stopping_ && backend_->free_slots() > requests.size()) {
-    const auto claim = store_.claim_next(backend_->name());
+    std::optional<ClaimedRun> claim;
+    try {
+      claim = store_.claim_next(backend_->name());
+    } catch (const std::exception& e) {
+      // A locked database: launch what is already claimed (it is `running` in the store and
+      // would otherwise be left there with no process behind it) and claim more next tick.
+      report_error(std::string("claiming the next run: ") + e.what() + " (will try again)");
+      break;
+    }
     if (!claim) break;
     auto active = std::make_unique<Active>();
     active->run_id = claim->run_id;
@@ -238,11 +246,17 @@ void Scheduler::launch_queued() {
 }
 
 // "name-<study id>" of a study the run belongs to (the first by id, when several share it).
+// Only names jobs, so a locked database gives "" rather than losing a run already claimed.
 std::string Scheduler::study_of(const std::string& run_id) {
-  const auto points = store_.points_of_run(run_id);
-  if (points.empty()) return "";
-  const auto study = store_.find_study(points.front().first);
-  return (study ? study->name + "-" : std::string()) + points.front().first;
+  try {
+    const auto points = store_.points_of_run(run_id);
+    if (points.empty()) return "";
+    const auto study = store_.find_study(points.front().first);
+    return (study ? study->name + "-" : std::string()) + points.front().first;
+  } catch (const std::exception& e) {
+    report_error(std::string("naming the job of run ") + run_id + ": " + e.what());
+    return "";
+  }
 }
 
 // Recorded like any attempt that ended: a failure, retried per the policy.

@@ -86,10 +86,9 @@ TEST_F(FaultTest, ReaderHoldingAReadTransactionBlocksNoResult) {
   expect_still_working(store, *s);
 }
 
-// Disabled: it fails. One of the four runs stays `running` in the store after the lock is gone,
-// with no child left to finish it, until the next start of the scheduler requeues it (found by
-// this test, not yet fixed; docs/reliability.md). Run it with --gtest_also_run_disabled_tests.
-TEST_F(FaultTest, DISABLED_ExclusiveLockOfAnotherProcessDelaysResultsAndLosesNone) {
+// Found a bug: a run claimed in a scheduling pass whose next claim hit the lock was left `running`
+// in the store with no child behind it (Scheduler::launch_queued now launches what it claimed).
+TEST_F(FaultTest, ExclusiveLockOfAnotherProcessDelaysResultsAndLosesNone) {
   // A busy timeout far below the lock's length, so that writes really fail while it is held.
   orc::Store store(dir_ / "s.db", orc::Store::Access::ReadWrite, 100ms);
   auto s = scheduler(store, 2);
