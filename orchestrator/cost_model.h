@@ -22,12 +22,12 @@ struct CostEstimate {
 // One core's seconds per step, per fluid particle (continuity and momentum passes, integration)
 // and per wall particle (placement, neighbour sort, the adami extrapolation), and per particle
 // for building the setup (geometry, sampling, layers): relative least squares over `twinmix bench
-// --threads 1` at dp 4 to 0.75 mm on the kneading block, 7k to 553k particles, residuals within
-// 8 % (docs/performance.md). The wall constant is small because the fit splits the cost that
+// --threads 1` at dp 4 to 0.6 mm on the kneading block, 7k to 1.0M particles, on a quiet machine;
+// residuals within 4 % (docs/performance.md). The wall constant is small because the fit splits the cost that
 // grows with both counts; read the pair as a model, not as the cost of a wall particle.
-constexpr double kCoreSecondsPerFluidParticleStep = 6.3e-6;
-constexpr double kCoreSecondsPerWallParticleStep = 0.29e-6;
-constexpr double kCoreSecondsPerParticleSetup = 15e-6;
+constexpr double kCoreSecondsPerFluidParticleStep = 4.7e-6;
+constexpr double kCoreSecondsPerWallParticleStep = 0.57e-6;
+constexpr double kCoreSecondsPerParticleSetup = 10e-6;
 
 // steps x (fluid and wall particle costs) + setup, in seconds of one core.
 double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps);

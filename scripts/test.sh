@@ -11,7 +11,10 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
 
 if [ "${TWINMIX_SKIP_SANITIZERS:-0}" != 1 ]; then
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWINMIX_SANITIZE=ON
+  # No benchmarks (the pass is for the tests) and line tables only (-g1): the reports keep file
+  # and line, and the build is lighter than with full debug information.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWINMIX_SANITIZE=ON \
+    -DTWINMIX_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
   cmake --build build-asan -j"$jobs"
   # The validation flows, the end-to-end tests and the tests that drive whole SPH runs through
   # real child processes (study and serve commands, the conveying run) run in the Release build
