@@ -16,4 +16,19 @@ std::string flag_value(const Args& args, const std::string& flag, const std::str
   return *(it + 1);
 }
 
+int int_flag(const Args& args, const std::string& flag, int fallback, int low, int high) {
+  const std::string text = flag_value(args, flag, std::to_string(fallback));
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || value < low || value > high)
+    throw std::invalid_argument(flag + " needs an integer in [" + std::to_string(low) + ", " +
+                                std::to_string(high) + "]");
+  return int(value);
+}
+
 }  // namespace twinmix::app

@@ -18,20 +18,6 @@ constexpr int kMaxWorkers = 100000;
 constexpr double kMinPollS = 0.05;
 constexpr double kDefaultSlurmPollS = 5;
 
-int workers_flag(const Args& args, int fallback) {
-  const std::string text = flag_value(args, "--workers", std::to_string(fallback));
-  std::size_t used = 0;
-  long value = 0;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || value < 1 || value > kMaxWorkers)
-    throw std::invalid_argument("--workers needs a positive integer");
-  return int(value);
-}
-
 double seconds_flag(const Args& args, const std::string& flag, double fallback) {
   const std::string text = flag_value(args, flag, "");
   if (text.empty()) return fallback;
@@ -50,7 +36,7 @@ double seconds_flag(const Args& args, const std::string& flag, double fallback) 
 
 BackendChoice local_backend(const Args& args, int threads) {
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
-  const int workers = workers_flag(args, std::max(1, cores / threads));
+  const int workers = int_flag(args, "--workers", std::max(1, cores / threads), 1, kMaxWorkers);
   orc::LocalBackendOptions local;
   local.executable = orc::current_executable();
   local.slots = std::size_t(workers);
@@ -63,7 +49,7 @@ BackendChoice slurm_backend(const Args& args, int threads) {
   slurm.executable = orc::current_executable();
   slurm.partition = flag_value(args, "--partition", "");
   slurm.account = flag_value(args, "--account", "");
-  slurm.throttle = has_flag(args, "--workers") ? workers_flag(args, 1) : 0;
+  slurm.throttle = has_flag(args, "--workers") ? int_flag(args, "--workers", 1, 1, kMaxWorkers) : 0;
   const double poll_s = seconds_flag(args, "--slurm-poll-s", kDefaultSlurmPollS);
   slurm.state_poll = std::chrono::milliseconds(std::lround(poll_s * 1000));
   slurm.log_poll = std::min(slurm.log_poll, slurm.state_poll);

@@ -27,6 +27,8 @@ int bench_command(const Args& args);     // bench_command.cpp
 bool has_flag(const Args& args, const std::string& flag);
 // The value after `flag`, or `fallback` when the flag is absent. Throws if the value is missing.
 std::string flag_value(const Args& args, const std::string& flag, const std::string& fallback);
+// The integer after `flag` (or `fallback`), whole and within [low, high]; throws naming the flag.
+int int_flag(const Args& args, const std::string& flag, int fallback, int low, int high);
 
 // The backend that --backend local|slurm and its options choose (backend_choice.cpp), and a
 // line for the user about it ("2 workers x 1 threads").

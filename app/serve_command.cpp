@@ -36,21 +36,6 @@ constexpr const char* kUsage =
     "  Binding to an address other than loopback requires --token; mutating requests then need\n"
     "  'Authorization: Bearer T'. --web defaults to the web/ folder of the source tree.\n";
 
-int int_flag(const Args& args, const std::string& flag, int fallback, int low, int high) {
-  const std::string text = flag_value(args, flag, std::to_string(fallback));
-  std::size_t used = 0;
-  long value = 0;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || value < low || value > high)
-    throw std::invalid_argument(flag + " needs an integer in [" + std::to_string(low) + ", " +
-                                std::to_string(high) + "]");
-  return int(value);
-}
-
 // web/ beside the program's source tree (build/app/twinmix -> web/), else ./web.
 fs::path default_web_root() {
   std::error_code ec;

@@ -47,20 +47,6 @@ std::atomic<int> g_signal{0};
 
 extern "C" void on_signal(int sig) { g_signal = sig; }
 
-int positive_int(const Args& args, const std::string& flag, int fallback) {
-  const std::string text = flag_value(args, flag, std::to_string(fallback));
-  std::size_t used = 0;
-  int value = 0;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || value < 1)
-    throw std::invalid_argument(flag + " needs a positive integer");
-  return value;
-}
-
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
@@ -161,8 +147,8 @@ class Display {
 };
 
 int run_study(const orc::ExpandedStudy& study, const std::string& db, const Args& args) {
-  const int threads = positive_int(args, "--threads-per-run", 1);
-  const int max_attempts = positive_int(args, "--max-attempts", kDefaultMaxAttempts);
+  const int threads = int_flag(args, "--threads-per-run", 1, 1, 1024);
+  const int max_attempts = int_flag(args, "--max-attempts", kDefaultMaxAttempts, 1, 100);
   BackendChoice backend = make_backend(args, threads);
 
   orc::Store store(db);
