@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "solver/sph/neighbour_grid.h"
 
 namespace twinmix::analysis {
 
@@ -24,34 +23,50 @@ double fluid_mass(const sph::Particles& ps) {
   return m;
 }
 
+WallPenetration::WallPenetration(const sph::Particles& ps, const sph::Domain& domain, double dp_m)
+    : ps_(ps), domain_(domain), dp_m_(dp_m) {
+  if (ps.n_wall() == 0) return;
+  const std::vector<double>* coord[3] = {&ps.x, &ps.y, &ps.z};
+  for (int a = 0; a < 3; ++a) {
+    const auto [mn, mx] = std::minmax_element((*coord[a]).begin() + ps.n_fluid, (*coord[a]).end());
+    lo_[a] = *mn, hi_[a] = *mx;
+  }
+  shallowest_layer_m_ = *std::min_element(ps.depth.begin(), ps.depth.end());
+  grid_.build(ps, domain, dp_m);
+}
+
+double WallPenetration::depth_behind_surface_m(std::size_t i) const {
+  double nearest2 = std::numeric_limits<double>::max();
+  double depth = -std::numeric_limits<double>::infinity();
+  if (ps_.n_wall() == 0) return depth;
+  grid_.for_each_neighbour(ps_, i, [&](std::size_t j, double dx, double dy, double dz, double r2) {
+    if (ps_.is_fluid(j) || r2 >= nearest2) return;
+    const std::size_t w = j - ps_.n_fluid;
+    nearest2 = r2;
+    depth = ps_.depth[w] - (dx * ps_.nx[w] + dy * ps_.ny[w] + dz * ps_.nz[w]);
+  });
+  return depth;
+}
+
+bool WallPenetration::escaped(std::size_t i) const {
+  if (ps_.n_wall() == 0) return false;
+  const double v[3] = {ps_.x[i], ps_.y[i], ps_.z[i]};
+  for (int a = 0; a < 3; ++a) {
+    if (!domain_.periodic[a] && (v[a] < lo_[a] - dp_m_ || v[a] > hi_[a] + dp_m_)) return true;
+  }
+  return false;
+}
+
 SolidPenetration count_fluid_in_solids(const sph::Particles& ps, const sph::Domain& domain,
                                        double dp_m) {
   SolidPenetration out;
   if (ps.n_wall() == 0) return out;
-  std::array<double, 3> lo, hi;
-  const std::vector<double>* coord[3] = {&ps.x, &ps.y, &ps.z};
-  for (int a = 0; a < 3; ++a) {
-    const auto [mn, mx] = std::minmax_element((*coord[a]).begin() + ps.n_fluid, (*coord[a]).end());
-    lo[a] = *mn, hi[a] = *mx;
-  }
-  sph::NeighbourGrid grid;
-  grid.build(ps, domain, dp_m);
+  const WallPenetration test(ps, domain, dp_m);
   std::vector<std::uint8_t> inside(ps.n_fluid, 0), escaped(ps.n_fluid, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-    for (int a = 0; a < 3; ++a) {
-      const double v = (*coord[a])[i];
-      if (!domain.periodic[a] && (v < lo[a] - dp_m || v > hi[a] + dp_m)) escaped[i] = 1;
-    }
-    double nearest2 = std::numeric_limits<double>::max();
-    double depth = 0;  // (x_f - x_w) . n_w of the nearest wall particle
-    grid.for_each_neighbour(ps, i, [&](std::size_t j, double dx, double dy, double dz, double r2) {
-      if (ps.is_fluid(j) || r2 >= nearest2) return;
-      const std::size_t w = j - ps.n_fluid;
-      nearest2 = r2;
-      depth = dx * ps.nx[w] + dy * ps.ny[w] + dz * ps.nz[w];
-    });
-    inside[i] = depth < -kInsideToleranceDp * dp_m;
+    escaped[i] = test.escaped(i);
+    inside[i] = test.inside(test.depth_behind_surface_m(i));
   }
   for (std::size_t i = 0; i < ps.n_fluid; ++i) out.inside += inside[i], out.escaped += escaped[i];
   return out;

@@ -2,9 +2,11 @@
 // density, whether mass and volume are conserved, and whether fluid has got into a solid.
 #pragma once
 
+#include <array>
 #include <cstddef>
 
 #include "solver/sph/domain.h"
+#include "solver/sph/neighbour_grid.h"
 #include "solver/sph/particles.h"
 
 namespace twinmix::analysis {
@@ -16,18 +18,45 @@ double max_density_deviation(const sph::Particles& ps, double rho0_kg_m3);
 double fluid_mass(const sph::Particles& ps);
 
 // Fluid particles that have got into a solid:
-//  inside: the nearest wall particle within dp lies in front of the fluid particle by more than
-//          kInsideToleranceDp dp along its normal (the normal points into the fluid), that is
-//          (x_f - x_w) . n_w < -kInsideToleranceDp dp;
+//  inside: behind its nearest wall particle within dp by more than kInsideToleranceDp dp along
+//          that particle's normal (the normal points into the fluid), measured from the plane of
+//          the shallowest wall layer: (d_w - d_1) - (x_f - x_w) . n_w > kInsideToleranceDp dp,
+//          with d_w the wall particle's depth below the surface and d_1 the shallowest depth;
 //  escaped: more than dp outside the box of the wall particles along an axis that is not
 //           periodic (out of reach of the test above).
 // The tolerance clears the corners of the wall: beside the step between two kneading discs the
 // nearest wall particle can sit on the next disc with a radial normal, and fluid particles in the
 // free space then lie up to 0.13 dp behind its tangent plane (the paper's base case at t = 0,
 // checked against the exact distance function of solver/geometry). With multi-layer (Adami) walls
-// the nearest particle is a dummy layer half a spacing behind the surface, so a penetration
-// counts from about 0.75 dp deep; with single-layer (Monaghan) walls from 0.25 dp.
+// the shallowest layer is a dummy layer half a spacing behind the surface, so a penetration
+// counts from about 0.75 dp deep; with single-layer (Monaghan) walls from 0.25 dp. Referring a
+// deeper layer's particle to the shallowest layer's plane keeps a particle that has crossed the
+// first layers counted: measured from its own layer it could lie in front of it.
 constexpr double kInsideToleranceDp = 0.25;
+
+// The per-particle test behind count_fluid_in_solids, shared with the run's stability check.
+class WallPenetration {
+ public:
+  WallPenetration(const sph::Particles& ps, const sph::Domain& domain, double dp_m);
+
+  // How far fluid particle i lies behind the wall surface, m, estimated from its nearest wall
+  // particle w within dp: d_w - (x_i - x_w) . n_w (negative in front of the surface); -infinity
+  // when no wall particle is within dp.
+  double depth_behind_surface_m(std::size_t i) const;
+  // The inside test above, from depth_behind_surface_m(i).
+  bool inside(double depth_behind_surface_m) const {
+    return depth_behind_surface_m - shallowest_layer_m_ > kInsideToleranceDp * dp_m_;
+  }
+  bool escaped(std::size_t i) const;
+
+ private:
+  const sph::Particles& ps_;
+  const sph::Domain& domain_;
+  double dp_m_;
+  double shallowest_layer_m_ = 0;
+  std::array<double, 3> lo_{}, hi_{};  // box of the wall particles
+  sph::NeighbourGrid grid_;
+};
 
 struct SolidPenetration {
   std::size_t inside = 0;

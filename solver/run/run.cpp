@@ -79,7 +79,7 @@ json run_scene(const scene::Scene& scene, const Options& options) {
       sim.step(t_output);
       const bool at_output = sim.time() >= t_output;
       if (at_output || sim.steps() % kStabilityCheckEverySteps == 0) {
-        instability = check_stability(sim, scene.stability.max_density_deviation);
+        instability = check_stability(sim, scene.stability);
         if (instability) break;
       }
       if (!at_output) continue;

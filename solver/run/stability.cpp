@@ -4,6 +4,8 @@
 #include <limits>
 #include <sstream>
 
+#include "solver/analysis/error_indicators.h"
+
 namespace twinmix::run {
 
 nlohmann::json Instability::to_json() const {
@@ -11,29 +13,43 @@ nlohmann::json Instability::to_json() const {
           {"position_m", {x_m, y_m, z_m}}, {"what", what}};
 }
 
-std::optional<Instability> check_stability(const sph::Simulation& sim, double max_density_deviation) {
+std::optional<Instability> check_stability(const sph::Simulation& sim,
+                                           const scene::StabilityParams& bounds) {
   const sph::Particles& ps = sim.particles();
   const double rho0 = sim.constants().rho0_kg_m3, c = sim.constants().c_m_s;
+  const double dp = sim.constants().dp_m;
+  const double max_depth = bounds.max_wall_penetration_dp * dp;
+  const analysis::WallPenetration walls(ps, sim.domain(), dp);
+  const auto speed = [&](std::size_t i) {
+    return std::sqrt(ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i]);
+  };
+  const auto finite = [&](std::size_t i) {
+    return std::isfinite(ps.x[i] + ps.y[i] + ps.z[i] + speed(i) + ps.rho[i]);
+  };
+  const auto deviation = [&](std::size_t i) { return std::abs(ps.rho[i] / rho0 - 1); };
   std::size_t first = std::numeric_limits<std::size_t>::max();
 #pragma omp parallel for schedule(static) reduction(min : first)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-    const double v2 = ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i];
-    const bool finite = std::isfinite(ps.x[i] + ps.y[i] + ps.z[i] + v2 + ps.rho[i]);
-    if (!finite || std::abs(ps.rho[i] / rho0 - 1) > max_density_deviation || v2 > c * c) {
+    // Cheap tests first; the wall test (a search of the walls within dp) only where they pass.
+    if (!finite(i) || deviation(i) > bounds.max_density_deviation || speed(i) > c ||
+        walls.escaped(i) || walls.depth_behind_surface_m(i) > max_depth) {
       first = std::min(first, i);
     }
   }
   if (first == std::numeric_limits<std::size_t>::max()) return std::nullopt;
   const std::size_t i = first;
   std::ostringstream what;
-  const double v = std::sqrt(ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i]);
-  if (!std::isfinite(ps.x[i] + ps.y[i] + ps.z[i] + v + ps.rho[i])) {
+  if (!finite(i)) {
     what << "non-finite state (position, velocity or density is NaN or Inf)";
-  } else if (std::abs(ps.rho[i] / rho0 - 1) > max_density_deviation) {
-    what << "density deviation " << std::abs(ps.rho[i] / rho0 - 1) << " exceeds "
-         << max_density_deviation;
+  } else if (deviation(i) > bounds.max_density_deviation) {
+    what << "density deviation " << deviation(i) << " exceeds " << bounds.max_density_deviation;
+  } else if (speed(i) > c) {
+    what << "speed " << speed(i) << " m/s exceeds the speed of sound " << c << " m/s";
+  } else if (walls.escaped(i)) {
+    what << "fluid particle escaped: more than dp outside the walls";
   } else {
-    what << "speed " << v << " m/s exceeds the speed of sound " << c << " m/s";
+    what << "fluid particle inside a solid: " << walls.depth_behind_surface_m(i) / dp
+         << " dp behind the wall surface exceeds " << bounds.max_wall_penetration_dp << " dp";
   }
   return Instability{sim.time(), sim.steps(), ps.id[i], ps.x[i], ps.y[i], ps.z[i], what.str()};
 }

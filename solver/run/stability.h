@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "solver/scene/scene.h"
 #include "solver/sph/simulation.h"
 
 namespace twinmix::run {
@@ -20,9 +21,12 @@ struct Instability {
   nlohmann::json to_json() const;
 };
 
-// Bounds: every fluid value finite; |rho / rho0 - 1| below max_density_deviation
-// (stability.max_density_deviation); speed below the speed of sound. Returns the first fluid
-// particle (lowest index) that breaks a bound, so the report does not depend on the thread count.
-std::optional<Instability> check_stability(const sph::Simulation& sim, double max_density_deviation);
+// Bounds (scene group `stability`): every fluid value finite; |rho / rho0 - 1| below
+// max_density_deviation; speed below the speed of sound; no fluid particle deeper than
+// max_wall_penetration_dp behind a wall surface (analysis::WallPenetration) or escaped from the
+// box of the walls. Returns the first fluid particle (lowest index) that breaks a bound, so the
+// report does not depend on the thread count.
+std::optional<Instability> check_stability(const sph::Simulation& sim,
+                                           const scene::StabilityParams& bounds);
 
 }  // namespace twinmix::run

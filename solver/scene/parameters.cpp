@@ -194,6 +194,10 @@ std::vector<Parameter> declare() {
              "A run stops as unstable when any |rho / rho0 - 1| exceeds this (ten times the 1 % "
              "that c = 10 V promises)",
              bind(st, &S::max_density_deviation)),
+      number("stability.max_wall_penetration_dp", 1.0, 0.25, 100, "dp",
+             "A run stops as unstable when a fluid particle lies deeper than this behind a wall "
+             "surface (in particle spacings), or escapes the walls (docs/physics.md)",
+             bind(st, &S::max_wall_penetration_dp)),
 
       boolean("analysis.mixing", true, "Record the mixing measure <M>(t) of eq. (8)",
               analysis("mixing")),

@@ -76,6 +76,7 @@ struct TimeParams {
 
 struct StabilityParams {
   double max_density_deviation{};  // |rho / rho0 - 1| beyond which a run stops as unstable
+  double max_wall_penetration_dp{};  // depth behind a wall surface, in dp, beyond which it stops
 };
 
 struct PhysicsParams {
