@@ -1,5 +1,6 @@
 #include "solver/geometry/extruder_particles.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -200,7 +201,29 @@ void add_warnings(const scene::Scene& scene, const ExtruderGeometry& g, sph::Set
   }
 }
 
+// The hydrostatic and the dynamic pressure of the fluid, rho0 g H and rho0 V^2 / 2, compress it
+// by (g H + V^2 / 2) / c^2 (the Cole EOS linearised, dp/drho = c^2). With c = 10 V and
+// V^2 >= 2 g H that is at most 1 %; a scene that sets c or V below that is warned.
+void add_compression_warning(const scene::Scene& scene, sph::Setup& s, double g_depth_m2_s2) {
+  const sph::Constants k = sph::derive_constants(scene, s);
+  const double compression =
+      (g_depth_m2_s2 + 0.5 * k.max_speed_m_s * k.max_speed_m_s) / (k.c_m_s * k.c_m_s);
+  if (compression <= kPromisedCompression * (1 + 1e-9)) return;
+  const double c_needed = std::sqrt((g_depth_m2_s2 + 0.5 * k.max_speed_m_s * k.max_speed_m_s) /
+                                    kPromisedCompression);
+  s.warnings.push_back("fluid.sound_speed_m_s: c = " + std::to_string(k.c_m_s) +
+                       " m/s compresses the fluid by about " +
+                       std::to_string(100 * compression).substr(0, 5) +
+                       " % (hydrostatic g H plus dynamic V^2 / 2 over c^2), beyond the 1 % of "
+                       "weak compressibility; c >= " + std::to_string(c_needed).substr(0, 5) +
+                       " m/s keeps it (docs/physics.md)");
+}
+
 }  // namespace
+
+double free_fall_speed_m_s(double gravity_m_s2, double depth_m) {
+  return std::sqrt(2 * gravity_m_s2 * std::max(0.0, depth_m));
+}
 
 ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
   const auto errors = check_extruder(scene);
@@ -220,10 +243,16 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
   for (int i = 0; i < 2; ++i) s.bodies[kLeftImpellerBody + i] = g.impeller(i).motion();
   const double gravity = scene.fluid.gravity_m_s2;
   s.body_force_m_s2 = partial ? Eigen::Vector3d(0, -gravity, 0) : Eigen::Vector3d::Zero();
-  s.max_speed_m_s =
-      partial ? kGravityWaveSpeed_m_s : std::abs(g.omega_rad_s()) * g.profile().tip_radius_m();
+  out.fill_level_m = fill_level_m(g, scene.fluid.fill_fraction);
+  const double pool_depth_m = partial ? out.fill_level_m + g.barrel().bore_radius_m() : 0;
+  s.max_speed_m_s = std::abs(g.omega_rad_s()) * g.profile().tip_radius_m();
+  if (partial) {
+    s.max_speed_m_s = std::max({s.max_speed_m_s, kGravityWaveSpeed_m_s,
+                                free_fall_speed_m_s(gravity, pool_depth_m)});
+  }
   s.free_surface = partial;
   add_warnings(scene, g, s);
+  add_compression_warning(scene, s, gravity * pool_depth_m);
 
   // Walls, body by body and layer by layer (added after the fluid below).
   struct Layered {
@@ -247,7 +276,6 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
   out.dz_m = dz;
   std::vector<Eigen::Vector3d> sites = fluid_lattice(g, dp, dz);
   out.full_lattice_count = sites.size();
-  out.fill_level_m = fill_level_m(g, scene.fluid.fill_fraction);
   const sph::EquationOfStateCole eos = sph::derive_constants(scene, s).eos;
   for (const Eigen::Vector3d& p : sites) {
     if (!(p.y() < out.fill_level_m)) continue;

@@ -12,8 +12,15 @@
 namespace twinmix::geometry {
 
 // The gravity-wave speed the paper uses as V for partial fills (section 3: waves over the depth
-// R_b - R_s = 12.75 mm between barrel and root).
+// R_b - R_s = 12.75 mm between barrel and root; 0.5 m/s is sqrt(2 g (R_b - R_s))).
 constexpr double kGravityWaveSpeed_m_s = 0.5;
+// The density variation c = 10 V promises (eq. 5): (V / c)^2.
+constexpr double kPromisedCompression = 0.01;
+
+// V of a partial fill: the largest of omega R_t, the paper's 0.5 m/s and the speed of a fall
+// over the pool's depth H, sqrt(2 g H) (the paper's formula over its depth R_b - R_s). With
+// c = 10 V the hydrostatic compression g H / c^2 is then at most 0.5 % (docs/physics.md).
+double free_fall_speed_m_s(double gravity_m_s2, double depth_m);
 
 struct ExtruderParticles {
   sph::Setup setup;

@@ -2,6 +2,7 @@
 // surfaces, partial fills, and the motion of the bodies.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -216,7 +217,11 @@ TEST(ExtruderParticles, PartialFillTakesTheLowestPartUnderGravity) {
     const sph::Setup& setup = ep.setup;
     EXPECT_TRUE(setup.free_surface);
     EXPECT_EQ(setup.body_force_m_s2, Eigen::Vector3d(0, -9.81, 0));
-    EXPECT_EQ(setup.max_speed_m_s, 0.5);
+    // V: the paper's 0.5 m/s or the fall over the pool's depth H, whichever is larger, so that
+    // c = 10 V keeps the hydrostatic compression g H / c^2 within 0.5 %.
+    const double depth = ep.fill_level_m + 26.5 * kMm;
+    EXPECT_DOUBLE_EQ(setup.max_speed_m_s, std::max(0.5, std::sqrt(2 * 9.81 * depth)));
+    EXPECT_LE(9.81 * depth / std::pow(10 * setup.max_speed_m_s, 2), 0.005 * (1 + 1e-12));
     // The level holds the fraction of the exact free volume.
     const ExtruderGeometry g(s);
     EXPECT_NEAR(free_volume_below_m3(g, ep.fill_level_m) / free_volume_m3(g), fraction, 1e-9);
@@ -235,6 +240,20 @@ TEST(ExtruderParticles, PartialFillTakesTheLowestPartUnderGravity) {
     EXPECT_NEAR(ep.fill_fraction_achieved, fraction, band) << fraction;
     expect_fluid_clear(s, ep);
   }
+}
+
+TEST(ExtruderParticles, ASoundSpeedTooLowForTheHydrostaticPressureIsWarned) {
+  const auto warned = [](double c_m_s) {
+    const scene::Scene s = resolved({{"geometry", {{"element", "screw"}}},
+                                     {"resolution", {{"dp_mm", 3.0}}},
+                                     {"fluid", {{"fill_fraction", 0.9}, {"sound_speed_m_s", c_m_s}}}});
+    for (const auto& w : build_extruder(s).warnings) {
+      if (w.rfind("fluid.sound_speed_m_s", 0) == 0) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(warned(1.0));   // the old smoke tiers: about 40 % compression at 90 % fill
+  EXPECT_FALSE(warned(0.0));  // c = 10 V
 }
 
 TEST(ExtruderParticles, GapBelowOneParticleSpacingIsAcceptedWithAWarning) {
