@@ -2,6 +2,8 @@ include(GoogleTest)
 # One test binary per area: tests/<area>/*_test.cpp.
 function(twinmix_test_binary area)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
+  # Registered on its own below (label slow).
+  list(FILTER sources EXCLUDE REGEX "/reliability/extreme_cases_test\\.cpp$")
   if(sources)
     add_executable(${area}_tests ${sources})
     target_link_libraries(${area}_tests PRIVATE ${ARGN} GTest::gtest_main)
@@ -63,3 +65,11 @@ endforeach()
 
 # Bad input and faults through the real program and the real store (docs/reliability.md).
 twinmix_test_binary(reliability twinmix_orchestrator)
+
+# The stiff and extreme cases of the extruder through the real solver (a minute or two of one
+# core): labelled slow as well, so the sanitizer pass (scripts/test.sh) leaves them out.
+add_executable(extreme_cases_tests reliability/extreme_cases_test.cpp)
+target_link_libraries(extreme_cases_tests PRIVATE twinmix_run GTest::gtest_main)
+gtest_discover_tests(extreme_cases_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "reliability;slow" TIMEOUT 900
+                     ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
