@@ -175,11 +175,11 @@ TEST(ExtremeCases, Gap6mm) {
   expect_within_promises(run_case("gap 6 mm", coarse(s, kFullFillEnd_s)));
 }
 
-// omega = 10 rad/s with the default spin-up of 1 s: half a revolution (pi rad) by 0.82 s.
+// omega = 10 rad/s with a spin-up of 0.1 s: half a revolution by 0.37 s.
 TEST(ExtremeCases, Omega10) {
   json s = kneading(30);
-  s["drive"] = {{"omega_rad_s", 10.0}};
-  expect_within_promises(run_case("omega 10 rad/s", coarse(s, 0.82)));
+  s["drive"] = {{"omega_rad_s", 10.0}, {"spin_up_s", 0.1}};
+  expect_within_promises(run_case("omega 10 rad/s", coarse(s, 0.37)));
 }
 
 // Screws of 75 mm: a lead of 15 mm (five turns; the channel between flights is about 2 dp wide)
