@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 #include "app/commands.h"
@@ -29,6 +30,25 @@ int int_flag(const Args& args, const std::string& flag, int fallback, int low, i
     throw std::invalid_argument(flag + " needs an integer in [" + std::to_string(low) + ", " +
                                 std::to_string(high) + "]");
   return int(value);
+}
+
+double number_flag(const Args& args, const std::string& flag, double fallback, double low,
+                   double high) {
+  const std::string text = flag_value(args, flag, "");
+  if (text.empty()) return fallback;
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(value >= low && value <= high)) {
+    std::ostringstream range;
+    range << "[" << low << ", " << high << "]";
+    throw std::invalid_argument(flag + " needs a number in " + range.str());
+  }
+  return value;
 }
 
 }  // namespace twinmix::app

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/commands.h"
+#include "solver/io/checkpoint.h"
 #include "solver/run/run.h"
 
 namespace twinmix::app {
@@ -34,7 +35,8 @@ void print_jsonl(const run::Progress& p) {
 
 int run_command(const Args& args) {
   if (args.empty() || args[0].rfind("--", 0) == 0) {
-    std::cerr << "usage: twinmix run SCENE.json --out DIR [--threads N] [--progress bar|jsonl]\n";
+    std::cerr << "usage: twinmix run SCENE.json --out DIR [--threads N] [--progress bar|jsonl]\n"
+                 "                   [--checkpoint-every-s WALL_S (default 600; 0 = none)]\n";
     return 2;
   }
   const std::string out_dir = flag_value(args, "--out", "");
@@ -62,10 +64,17 @@ int run_command(const Args& args) {
   }
   run::Options options;
   options.out_dir = out_dir;
+  options.checkpoint_every_s =
+      number_flag(args, "--checkpoint-every-s", io::kDefaultCheckpointEveryS, 0, 1e9);
   options.command = "twinmix run";
   for (const auto& a : args) options.command += " " + a;
   options.on_progress = progress == "jsonl" ? print_jsonl : print_bar;
   nlohmann::json result = run::run_scene(resolution.scene, options);
+  const nlohmann::json& resumed = result["checkpoints"]["resumed_from"];
+  if (!resumed.is_null()) {
+    std::cerr << "twinmix run: resumed from the checkpoint at t = " << resumed["t_s"] << " s, step "
+              << resumed["step"] << "\n";
+  }
   const std::string status = result.value("status", "failed");
   if (status != "completed") std::cerr << "twinmix run: " << status << ": " << result.value("error", "") << "\n";
   std::cout << out_dir << "/result.json: " << status << ", " << result.value("steps", 0) << " steps, "

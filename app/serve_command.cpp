@@ -32,7 +32,7 @@ constexpr const char* kUsage =
     "                     [--threads-per-run M] [--max-attempts K] [--token T] [--web DIR]\n"
     "                     [--cors-origin ORIGIN] [--max-body-bytes B] [--http-threads H]\n"
     "                     [--runs-dir DIR] [--backend local|slurm] [--partition P] [--account A]\n"
-    "                     [--slurm-poll-s S]\n"
+    "                     [--slurm-poll-s S] [--checkpoint-every-s WALL_S (default 600)]\n"
     "  Binding to an address other than loopback requires --token; mutating requests then need\n"
     "  'Authorization: Bearer T'. --web defaults to the web/ folder of the source tree.\n";
 
@@ -88,6 +88,8 @@ int serve_command(const Args& args) {
   options.threads_per_run = threads;
   options.max_attempts = int_flag(args, "--max-attempts", kDefaultMaxAttempts, 1, 100);
   options.runs_root = flag_value(args, "--runs-dir", "");
+  options.checkpoint_every_s =
+      number_flag(args, "--checkpoint-every-s", io::kDefaultCheckpointEveryS, 0, 1e9);
   orc::Scheduler scheduler(store, std::move(backend.backend), options);
   orc::HttpService service(store, scheduler, http);
   scheduler.set_listener([&service](const orc::SchedulerEvent& e) {

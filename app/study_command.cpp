@@ -39,7 +39,7 @@ constexpr const char* kUsage =
     "usage: twinmix study SPEC.json --db FILE [--tier NAME] [--workers N] [--threads-per-run M]\n"
     "                     [--max-attempts K] [--runs-dir DIR] [--dry-run]\n"
     "                     [--backend local|slurm] [--partition P] [--account A]\n"
-    "                     [--slurm-poll-s S]\n"
+    "                     [--slurm-poll-s S] [--checkpoint-every-s WALL_S (default 600)]\n"
     "       twinmix study explain RUN_ID --db FILE\n"
     "       twinmix study cancel STUDY --db FILE\n";
 
@@ -156,6 +156,8 @@ int run_study(const orc::ExpandedStudy& study, const std::string& db, const Args
   options.threads_per_run = threads;
   options.max_attempts = max_attempts;
   options.runs_root = flag_value(args, "--runs-dir", "");
+  options.checkpoint_every_s =
+      number_flag(args, "--checkpoint-every-s", io::kDefaultCheckpointEveryS, 0, 1e9);
   orc::Scheduler scheduler(store, std::move(backend.backend), options);
   scheduler.set_listener([](const orc::SchedulerEvent& e) {
     if (e.kind == orc::SchedulerEvent::Kind::Error)

@@ -7,6 +7,7 @@
 // may call to end a poll() early.
 #pragma once
 
+#include <charconv>
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "orchestrator/store.h"
+#include "solver/io/checkpoint.h"
 
 namespace twinmix::orchestrator {
 
@@ -32,7 +34,14 @@ struct LaunchRequest {
   std::filesystem::path log_file;  // where the child's output goes
   int threads = 1;
   std::string study;  // the study it was claimed for ("name-id"): a cluster's job name
+  double checkpoint_every_s = io::kDefaultCheckpointEveryS;  // twinmix run --checkpoint-every-s
 };
+
+// Seconds as a command-line argument that reads back as the same double (shortest round trip).
+inline std::string seconds_text(double seconds) {
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, seconds).ptr);
+}
 
 struct LaunchOutcome {
   std::string job;    // its job id, when it started

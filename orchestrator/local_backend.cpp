@@ -90,7 +90,9 @@ std::vector<std::string> LocalBackend::arguments(const LaunchRequest& r) const {
           "--threads",
           std::to_string(r.threads),
           "--progress",
-          "jsonl"};
+          "jsonl",
+          "--checkpoint-every-s",
+          seconds_text(r.checkpoint_every_s)};
 }
 
 std::string LocalBackend::command_line(const LaunchRequest& request) const {

@@ -220,7 +220,8 @@ void Scheduler::launch_queued() {
                                 dir.scene_file(),
                                 dir.log_file(claim->attempt),
                                 options_.threads_per_run,
-                                study_of(claim->run_id)};
+                                study_of(claim->run_id),
+                                options_.checkpoint_every_s};
     active->command = backend_->command_line(request);
     try {
       dir.prepare(claim->scene);

@@ -35,6 +35,9 @@ namespace twinmix::orchestrator {
 struct SchedulerOptions {
   int threads_per_run = 1;
   int max_attempts = 3;
+  // Wall seconds between a run's checkpoints; a run interrupted by a crash resumes from its last
+  // one when it is launched again (docs/reliability.md, "Checkpoints").
+  double checkpoint_every_s = io::kDefaultCheckpointEveryS;
   std::filesystem::path runs_root;                // empty: <db>.runs next to the database
   std::chrono::milliseconds tick{200};            // longest wait between looks at the queue
   std::chrono::milliseconds progress_flush{500};  // progress is written at most this often

@@ -24,7 +24,8 @@ std::filesystem::path exit_status_file(const LaunchRequest& request) {
 std::string task_command_line(const std::filesystem::path& executable, const LaunchRequest& task) {
   return "OMP_NUM_THREADS=" + threads_text(task) + " " + sh_quote(executable.string()) + " run " +
          sh_quote(task.scene_file.string()) + " --out " + sh_quote(task.run_dir.string()) +
-         " --threads " + threads_text(task) + " --progress jsonl";
+         " --threads " + threads_text(task) + " --progress jsonl --checkpoint-every-s " +
+         seconds_text(task.checkpoint_every_s);
 }
 
 std::string array_batch_script(const std::filesystem::path& executable, const SlurmArray& array) {

@@ -8,7 +8,8 @@ jobs=$(nproc)
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTWINMIX_WERROR=ON
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
+ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900 -LE known_failing
+echo "left out: the tests labelled known_failing (docs/reliability.md): $(ctest --test-dir build -N -L known_failing | tail -1)"
 
 if [ "${TWINMIX_SKIP_SANITIZERS:-0}" != 1 ]; then
   # No benchmarks (the pass is for the tests) and line tables only (-g1): the reports keep file

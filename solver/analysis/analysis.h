@@ -22,6 +22,11 @@ class Analysis {
   // (may be empty: then no files are written).
   virtual void finish(const sph::Simulation& sim, nlohmann::json& result,
                       const std::string& out_dir) = 0;
+  // Everything at_output() has accumulated, exactly (doubles round-trip through the checkpoint's
+  // CBOR), and its inverse: restore() on an analysis constructed for the resumed simulation makes
+  // it continue as if the run had never stopped.
+  virtual nlohmann::json state() const = 0;
+  virtual void restore(const nlohmann::json& state) = 0;
 };
 
 // The analyses the scene's analysis group asks for, constructed at t = 0 (colours are assigned

@@ -45,4 +45,20 @@ void DisplacementTracker::advance(const sph::Particles& ps, const sph::Domain& d
   }
 }
 
+nlohmann::json DisplacementTracker::state() const {
+  nlohmann::json s;
+  for (int a = 0; a < 3; ++a) {
+    s["x0"].push_back(x0_[a]), s["last"].push_back(last_[a]);
+    s["v"].push_back(v_[a]), s["d"].push_back(d_[a]);
+  }
+  return s;
+}
+
+void DisplacementTracker::restore(const nlohmann::json& s) {
+  for (int a = 0; a < 3; ++a) {
+    s.at("x0").at(a).get_to(x0_[a]), s.at("last").at(a).get_to(last_[a]);
+    s.at("v").at(a).get_to(v_[a]), s.at("d").at(a).get_to(d_[a]);
+  }
+}
+
 }  // namespace twinmix::analysis

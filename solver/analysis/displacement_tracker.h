@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "solver/sph/domain.h"
@@ -19,6 +20,9 @@ class DisplacementTracker {
   void reset(const sph::Particles& ps);
   // Adds the displacement since the last call; elapsed_s is the simulated time since then.
   void advance(const sph::Particles& ps, const sph::Domain& domain, double elapsed_s);
+  // Exact state, for checkpoints.
+  nlohmann::json state() const;
+  void restore(const nlohmann::json& state);
 
   // By identity (slot = id): reference positions (wrapped) and unwrapped displacements, m.
   const std::vector<double>& start_x() const { return x0_[0]; }

@@ -57,4 +57,20 @@ void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, nlohmann::json& 
        "than 0.25 dp; escaped: more than dp outside the wall box along a non-periodic axis"}};
 }
 
+nlohmann::json ErrorIndicatorAnalysis::state() const {
+  return {{"mass0_kg", mass0_kg_},         {"volume0_m3", volume0_m3_},
+          {"fluid0", fluid0_},             {"max_density_deviation", max_density_deviation_},
+          {"max_volume_change", max_volume_change_}, {"max_inside", max_inside_},
+          {"max_escaped", max_escaped_},   {"last_inside", last_inside_},
+          {"last_escaped", last_escaped_}, {"last_output_s", last_output_s_}};
+}
+
+void ErrorIndicatorAnalysis::restore(const nlohmann::json& s) {
+  s.at("mass0_kg").get_to(mass0_kg_), s.at("volume0_m3").get_to(volume0_m3_);
+  s.at("fluid0").get_to(fluid0_), s.at("max_density_deviation").get_to(max_density_deviation_);
+  s.at("max_volume_change").get_to(max_volume_change_), s.at("max_inside").get_to(max_inside_);
+  s.at("max_escaped").get_to(max_escaped_), s.at("last_inside").get_to(last_inside_);
+  s.at("last_escaped").get_to(last_escaped_), s.at("last_output_s").get_to(last_output_s_);
+}
+
 }  // namespace twinmix::analysis

@@ -12,6 +12,8 @@ class ErrorIndicatorAnalysis : public Analysis {
   void at_output(const sph::Simulation& sim) override;
   void finish(const sph::Simulation& sim, nlohmann::json& result,
               const std::string& out_dir) override;
+  nlohmann::json state() const override;
+  void restore(const nlohmann::json& state) override;
 
  private:
   double mass0_kg_, volume0_m3_;

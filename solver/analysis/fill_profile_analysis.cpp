@@ -61,4 +61,13 @@ void FillProfileAnalysis::finish(const sph::Simulation& sim, nlohmann::json& res
   result["diagnostics"]["fill_profile"]["file"] = "fill_profile.csv";
 }
 
+nlohmann::json FillProfileAnalysis::state() const {
+  return {{"free_volume_per_bin_m3", free_volume_per_bin_m3_}, {"t_s", t_s_}, {"fraction", fraction_}};
+}
+
+void FillProfileAnalysis::restore(const nlohmann::json& s) {
+  s.at("free_volume_per_bin_m3").get_to(free_volume_per_bin_m3_);
+  s.at("t_s").get_to(t_s_), s.at("fraction").get_to(fraction_);
+}
+
 }  // namespace twinmix::analysis

@@ -20,6 +20,8 @@ class FillProfileAnalysis : public Analysis {
   void at_output(const sph::Simulation& sim) override;
   void finish(const sph::Simulation& sim, nlohmann::json& result,
               const std::string& out_dir) override;
+  nlohmann::json state() const override;
+  void restore(const nlohmann::json& state) override;
 
  private:
   int bins_;

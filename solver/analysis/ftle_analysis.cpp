@@ -76,4 +76,32 @@ void FtleAnalysis::finish(const sph::Simulation&, nlohmann::json& result, const 
       {"windows", windows}};
 }
 
+nlohmann::json FtleAnalysis::state() const {
+  nlohmann::json windows = nlohmann::json::array();
+  for (const Window& w : windows_) {
+    windows.push_back({w.start_s, w.end_s, w.fitted, w.mean, w.max, w.mean_eq11, w.max_eq11});
+  }
+  return {{"tracker", tracker_.state()}, {"start_s", start_s_},
+          {"last_s", last_s_},           {"sigma", field_.sigma},
+          {"sigma_eq11", field_.sigma_eq11}, {"field_x", field_x_},
+          {"field_y", field_y_},         {"field_z", field_z_},
+          {"field_start_s", field_start_s_}, {"field_end_s", field_end_s_},
+          {"windows", windows}};
+}
+
+void FtleAnalysis::restore(const nlohmann::json& s) {
+  tracker_.restore(s.at("tracker"));
+  s.at("start_s").get_to(start_s_), s.at("last_s").get_to(last_s_);
+  s.at("sigma").get_to(field_.sigma), s.at("sigma_eq11").get_to(field_.sigma_eq11);
+  s.at("field_x").get_to(field_x_), s.at("field_y").get_to(field_y_);
+  s.at("field_z").get_to(field_z_);
+  s.at("field_start_s").get_to(field_start_s_), s.at("field_end_s").get_to(field_end_s_);
+  windows_.clear();
+  for (const auto& w : s.at("windows")) {
+    windows_.push_back({w.at(0).get<double>(), w.at(1).get<double>(), w.at(2).get<std::size_t>(),
+                        w.at(3).get<double>(), w.at(4).get<double>(), w.at(5).get<double>(),
+                        w.at(6).get<double>()});
+  }
+}
+
 }  // namespace twinmix::analysis

@@ -16,6 +16,8 @@ class FtleAnalysis : public Analysis {
   void at_output(const sph::Simulation& sim) override;
   void finish(const sph::Simulation& sim, nlohmann::json& result,
               const std::string& out_dir) override;
+  nlohmann::json state() const override;
+  void restore(const nlohmann::json& state) override;
 
   // The field of the last closed window, by identity (empty before the first window closes),
   // and the fluid positions at that window's start, where the forward FTLE field lives.

@@ -72,4 +72,16 @@ void MixingAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result,
        "(docs/paper-notes.md)"}};
 }
 
+nlohmann::json MixingAnalysis::state() const {
+  return {{"volume_one", volumes_.one}, {"volume_two", volumes_.two}, {"t_s", t_s_},
+          {"mean_one", mean_one_},      {"mean_two", mean_two_},      {"local_one", local_one_},
+          {"local_two", local_two_}};
+}
+
+void MixingAnalysis::restore(const nlohmann::json& s) {
+  s.at("volume_one").get_to(volumes_.one), s.at("volume_two").get_to(volumes_.two);
+  s.at("t_s").get_to(t_s_), s.at("mean_one").get_to(mean_one_), s.at("mean_two").get_to(mean_two_);
+  s.at("local_one").get_to(local_one_), s.at("local_two").get_to(local_two_);
+}
+
 }  // namespace twinmix::analysis

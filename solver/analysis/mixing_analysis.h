@@ -14,6 +14,8 @@ class MixingAnalysis : public Analysis {
   void at_output(const sph::Simulation& sim) override;
   void finish(const sph::Simulation& sim, nlohmann::json& result,
               const std::string& out_dir) override;
+  nlohmann::json state() const override;
+  void restore(const nlohmann::json& state) override;
 
   // Local M at the last output, by identity; NaN for particles outside the volume.
   const std::vector<double>& local_one() const { return local_one_; }

@@ -17,6 +17,8 @@ class SectionsAnalysis : public Analysis {
   void at_output(const sph::Simulation&) override {}
   void finish(const sph::Simulation& sim, nlohmann::json& result,
               const std::string& out_dir) override;
+  nlohmann::json state() const override { return nlohmann::json::object(); }  // nothing kept
+  void restore(const nlohmann::json&) override {}
 
  private:
   std::vector<double> z_mm_;

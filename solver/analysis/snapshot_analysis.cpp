@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 
 #include "solver/analysis/fluid_set.h"
 
@@ -100,6 +101,25 @@ void SnapshotAnalysis::finish(const sph::Simulation&, nlohmann::json& result,
                    std::filesystem::path(series_->xdmf_path()).filename().string();
   }
   result["diagnostics"]["snapshots"] = info;
+}
+
+nlohmann::json SnapshotAnalysis::state() const {
+  if (!pending_.empty()) {
+    throw std::logic_error("snapshots kept in memory (no output directory) cannot be checkpointed");
+  }
+  return {{"next", next_},
+          {"written", written_},
+          {"series", series_ ? series_->index() : nlohmann::json()}};
+}
+
+void SnapshotAnalysis::restore(const nlohmann::json& s) {
+  s.at("next").get_to(next_);
+  written_ = s.at("written");
+  series_.reset();
+  if (!s.at("series").is_null()) {
+    series_ = std::make_unique<io::SnapshotSeries>(out_dir_ + "/" + kDirectory, kSeries);
+    series_->restore_index(s.at("series"));
+  }
 }
 
 }  // namespace twinmix::analysis

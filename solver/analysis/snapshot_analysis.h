@@ -24,6 +24,8 @@ class SnapshotAnalysis : public Analysis {
   void at_output(const sph::Simulation& sim) override;
   void finish(const sph::Simulation& sim, nlohmann::json& result,
               const std::string& out_dir) override;
+  nlohmann::json state() const override;
+  void restore(const nlohmann::json& state) override;
 
   static constexpr const char* kDirectory = "snapshots";
   static constexpr const char* kSeries = "particles";

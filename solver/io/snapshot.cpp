@@ -122,4 +122,22 @@ std::vector<double> read_dataset(const std::string& h5_path, const std::string& 
   return values;
 }
 
+nlohmann::json SnapshotSeries::index() const {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Entry& e : entries_) {
+    out.push_back({{"t_s", e.time_s}, {"file", e.file}, {"n", e.n}, {"fields", e.fields}});
+  }
+  return out;
+}
+
+void SnapshotSeries::restore_index(const nlohmann::json& index) {
+  entries_.clear();
+  for (const auto& e : index) {
+    entries_.push_back({e.at("t_s").get<double>(), e.at("file").get<std::string>(),
+                        e.at("n").get<std::size_t>(),
+                        e.at("fields").get<std::vector<std::pair<std::string, int>>>()});
+  }
+  write_index();
+}
+
 }  // namespace twinmix::io

@@ -1,6 +1,7 @@
 // Particle snapshots as HDF5 files indexed by one XDMF file, which ParaView opens directly.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ class SnapshotSeries {
   // Returns the path of the HDF5 file written.
   std::string add(double time_s, const sph::Particles& particles, const std::vector<Field>& extra = {});
   std::string xdmf_path() const;
+  // The files written so far, for checkpoints; restore_index() continues a series (the next add()
+  // writes the next file and the index lists all of them).
+  nlohmann::json index() const;
+  void restore_index(const nlohmann::json& index);
 
  private:
   struct Entry {

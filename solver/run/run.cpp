@@ -7,6 +7,8 @@
 
 #include "solver/analysis/analysis.h"
 #include "solver/geometry/extruder.h"
+#include "solver/io/checkpoint.h"
+#include "solver/run/checkpoints.h"
 #include "solver/run/provenance.h"
 #include "solver/run/stability.h"
 #include "solver/sph/simulation.h"
@@ -59,6 +61,8 @@ json run_scene(const scene::Scene& scene, const Options& options) {
   };
   json result = {{"scene", scene.resolved}, {"started_at", utc_now()}};
   if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
+  const std::string checkpoint_path =
+      options.out_dir.empty() ? "" : options.out_dir + "/" + io::kCheckpointFile;
   try {
     sph::Setup setup = build_setup(scene);
     result["warnings"] = setup.warnings;
@@ -69,11 +73,17 @@ json run_scene(const scene::Scene& scene, const Options& options) {
                            {"max_speed_m_s", sim.constants().max_speed_m_s},
                            {"viscosity_xi", sim.constants().viscosity.xi}};
     auto analyses = analysis::make_analyses(scene, sim, options.out_dir);
-    for (auto& a : analyses) a->at_output(sim);
+    RunCheckpoints checkpoints(checkpoint_path, options.checkpoint_every_s, scene);
+    std::size_t next_output = 1;
+    if (auto resumed = checkpoints.resume(sim, analyses, result["warnings"])) {
+      next_output = *resumed;
+    } else {
+      for (auto& a : analyses) a->at_output(sim);
+    }
 
     const double end_s = scene.time.end_s, every_s = scene.time.output_every_s;
+    const double t_begin_s = sim.time();
     std::optional<Instability> instability;
-    std::size_t next_output = 1;
     while (sim.time() < end_s) {
       const double t_output = std::min(next_output * every_s, end_s);
       sim.step(t_output);
@@ -82,14 +92,16 @@ json run_scene(const scene::Scene& scene, const Options& options) {
         instability = check_stability(sim, scene.stability);
         if (instability) break;
       }
-      if (!at_output) continue;
-      for (auto& a : analyses) a->at_output(sim);
-      ++next_output;
-      if (options.on_progress) {
-        const double wall = elapsed();
-        const double eta = sim.time() > 0 ? wall * (end_s - sim.time()) / sim.time() : 0;
-        options.on_progress({sim.time(), end_s, sim.steps(), wall, eta});
+      if (at_output) {
+        for (auto& a : analyses) a->at_output(sim);
+        ++next_output;
+        if (options.on_progress) {
+          const double wall = elapsed(), done = sim.time() - t_begin_s;
+          const double eta = done > 0 ? wall * (end_s - sim.time()) / done : 0;
+          options.on_progress({sim.time(), end_s, sim.steps(), wall, eta});
+        }
       }
+      checkpoints.maybe_write(sim, analyses, next_output, result["warnings"]);
     }
     for (auto& a : analyses) a->finish(sim, result, options.out_dir);
     result["status"] = instability ? "unstable" : "completed";
@@ -101,6 +113,7 @@ json run_scene(const scene::Scene& scene, const Options& options) {
     }
     result["steps"] = sim.steps();
     result["time_s"] = sim.time();
+    result["checkpoints"] = checkpoints.to_json();
   } catch (const std::exception& e) {
     result["status"] = "failed";
     result["error"] = e.what();
@@ -115,6 +128,8 @@ json run_scene(const scene::Scene& scene, const Options& options) {
   result["provenance"] = provenance;
   if (!options.out_dir.empty()) {
     write_atomically(options.out_dir + "/result.json", result.dump(1));
+    // A finished run needs no checkpoint; a failed one keeps it, so that a retry resumes.
+    if (result["status"] != "failed") std::filesystem::remove(checkpoint_path);
   }
   return result;
 }

@@ -30,12 +30,18 @@ struct Options {
   std::string out_dir;  // where result.json and the files of the analyses go; "" = nowhere
   std::function<void(const Progress&)> on_progress;  // called at every output time
   std::string command;  // the command line, recorded in the provenance
+  // Wall seconds between checkpoints (out_dir/checkpoint.h5); 0 = write none. A valid checkpoint
+  // found in out_dir (same resolved scene, same build) is resumed whatever this is.
+  double checkpoint_every_s = 0;
 };
+
+
 
 // Runs the scene to its end time. The returned result.json object holds: "scene" (resolved),
 // "status" (completed | failed | unstable), "error" (when not completed), "particles"
 // {"fluid", "wall"}, "steps", "time_s", "wall_seconds", "curves", "diagnostics",
-// "error_indicators", "warnings". Provenance is added by the caller.
+// "error_indicators", "warnings", "checkpoints" {"every_wall_s", "written", "resumed_from"}.
+// Provenance is added by the caller.
 nlohmann::json run_scene(const scene::Scene& scene, const Options& options);
 
 }  // namespace twinmix::run

@@ -44,6 +44,20 @@ struct Particles {
   void finalise();
   // Puts fluid particle old_index[k] at position k, for every fluid array (walls stay).
   void reorder_fluid(const std::vector<std::uint32_t>& old_index);
+
+  // Calls f(name, array) for every array, in a fixed order: what a checkpoint stores to restore
+  // the state bit for bit (solver/io/checkpoint.h). Works on const and non-const particles.
+  template <class Self, class F>
+  static void for_each_array(Self& ps, F&& f) {
+    f("x", ps.x), f("y", ps.y), f("z", ps.z), f("vx", ps.vx), f("vy", ps.vy), f("vz", ps.vz);
+    f("rho", ps.rho), f("p", ps.p), f("mass", ps.mass), f("id", ps.id);
+    f("ax", ps.ax), f("ay", ps.ay), f("az", ps.az), f("drho", ps.drho);
+    f("x0", ps.x0), f("y0", ps.y0), f("z0", ps.z0), f("nx0", ps.nx0), f("ny0", ps.ny0);
+    f("nz0", ps.nz0), f("nx", ps.nx), f("ny", ps.ny), f("nz", ps.nz), f("wax", ps.wax);
+    f("way", ps.way), f("waz", ps.waz), f("depth", ps.depth), f("svx", ps.svx);
+    f("svy", ps.svy), f("svz", ps.svz), f("ux", ps.ux), f("uy", ps.uy), f("uz", ps.uz);
+    f("body", ps.body);
+  }
 };
 
 }  // namespace twinmix::sph

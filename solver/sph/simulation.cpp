@@ -1,6 +1,8 @@
 #include "solver/sph/simulation.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace twinmix::sph {
 
@@ -41,6 +43,26 @@ void Simulation::step(double t_stop) {
   correct(dt / 2);
   last_dt_ = dt;
   ++steps_;
+}
+
+void Simulation::restore(Particles state, double time_s, std::size_t steps, double last_dt) {
+  if (state.n_fluid != particles_.n_fluid) {
+    throw std::invalid_argument("saved state has " + std::to_string(state.n_fluid) +
+                                " fluid particles, this scene " +
+                                std::to_string(particles_.n_fluid));
+  }
+  std::vector<std::size_t> lengths;
+  Particles::for_each_array(particles_, [&](const char*, const auto& a) { lengths.push_back(a.size()); });
+  std::size_t k = 0;
+  Particles::for_each_array(state, [&](const char* name, const auto& a) {
+    if (a.size() != lengths[k++]) {
+      throw std::invalid_argument(std::string("saved state: array ") + name + " has length " +
+                                  std::to_string(a.size()) + ", this scene " +
+                                  std::to_string(lengths[k - 1]));
+    }
+  });
+  particles_ = std::move(state);
+  time_s_ = time_s, steps_ = steps, last_dt_ = last_dt;
 }
 
 void Simulation::find_neighbours() {

@@ -18,6 +18,11 @@ class Simulation {
   // Advances one time step, never past t_stop (so outputs fall on exact times).
   void step(double t_stop);
 
+  // Continues from a saved state of the same scene (a checkpoint, solver/io/checkpoint.h): the
+  // particles as they were after step `steps` at time_s. Throws std::invalid_argument when an
+  // array's length differs from this simulation's (another scene or resolution).
+  void restore(Particles state, double time_s, std::size_t steps, double last_dt);
+
   double time() const { return time_s_; }
   std::size_t steps() const { return steps_; }
   double last_dt() const { return last_dt_; }
