@@ -22,8 +22,10 @@ using nlohmann::json;
   orc::Store store(db);
   const orc::ResultRead result = orc::parse_result(orc::testing::awkward_result());
   for (int round = first_round;; ++round) {
+    // New runs each round: the grid's own wall-speed axis, shifted (a change to the base alone
+    // would be overridden by the axis and give the same run ids, which are only stored once).
     json spec = orc::testing::channel_grid_study("write-" + std::to_string(round));
-    spec["base"]["drive"]["wall_speed_m_s"] = 1e-6 * (round + 1);
+    spec["axes"]["drive.wall_speed_m_s"] = {2.5e-5 + 1e-10 * round, 5e-5 + 1e-10 * round};
     const orc::ExpandedStudy study = orc::expand_study(spec, "");
     store.submit(study, 3);
     while (const auto claim = store.claim_next("local")) {
@@ -46,16 +48,16 @@ std::set<std::string> read_lines(int fd) {
   return lines;  // a line cut by the kill has no newline and is left out
 }
 
+// Five kills at different moments of the writes, each of a new writer process on the same
+// database: after each, the database is intact and every committed result is there.
 TEST(ServiceFault, KilledMidWriteLosesNoCommittedResult) {
   TempDir dir;
   const std::string db = dir / "s.db";
   { orc::Store create(db); }
-  // One kill: a second writer forked from this process after it has used SQLite committed
-  // nothing (SQLite's state does not survive fork(); docs/reliability.md, what is left).
-  for (int kill_after_ms : {400}) {
+  for (int kill_after_ms : {400, 650, 300, 900, 500}) {
     int committed[2];
     ASSERT_EQ(::pipe(committed), 0);
-    const pid_t writer = ::fork();
+    const pid_t writer = ::fork();  // no SQLite connection is open in this process now
     ASSERT_GE(writer, 0);
     if (writer == 0) {
       ::close(committed[0]);
