@@ -12,8 +12,9 @@ constexpr const char* kUsage = R"(usage: twinmix COMMAND [ARGS]
 commands:
   validate CASE [--dp MM] [--wall adami|monaghan|both] [--json] [--threads N]
                           analytic flows: poiseuille, couette, taylor-couette, annulus
-  run SCENE.json --out DIR [--threads N] [--progress bar|jsonl]
-                          one SPH run; writes DIR/result.json
+  run SCENE.json --out DIR [--threads N] [--progress bar|jsonl] [--checkpoint-every-s S]
+                          one SPH run; writes DIR/result.json (and DIR/checkpoint.h5 every
+                          S wall seconds, default 600; a run started again resumes from it)
   geometry SCENE.json [--json] [--svg FILE] [--export FILE]
                           the extruder geometry report, a cross-section picture, particles to HDF5
   study SPEC.json --db FILE [--tier NAME] [--workers N] [--threads-per-run M] [--dry-run]
