@@ -51,7 +51,8 @@ struct Scheduler::Active {
   std::chrono::steady_clock::time_point started;
   std::optional<ProgressUpdate> pending_progress;
   bool cancelled = false;
-  ExitInfo exit;  // once it has ended
+  bool job_recorded = false;  // the store has its job id (a locked database may refuse it)
+  ExitInfo exit;              // once it has ended
 };
 
 Scheduler::Scheduler(Store& store, std::unique_ptr<Backend> backend, SchedulerOptions options)
@@ -144,6 +145,7 @@ void Scheduler::loop() {
     try {
       apply_cancels();
       retry_unfinished();
+      record_jobs();
       launch_queued();
       for (const auto& event : backend_->poll(options_.tick)) handle(event);
       flush_progress();
@@ -274,14 +276,36 @@ void Scheduler::could_not_start(std::unique_ptr<Active> active, const std::strin
   notify_changed();
 }
 
+// Throws nothing: the other attempts of the batch are running too and must be tracked as well
+// (a store error here once left them running in the store with nobody waiting for them).
 void Scheduler::started(std::unique_ptr<Active> active, const std::string& job) {
   active->job = job;
   const std::string run_id = active->run_id, command = active->command;
   const int attempt = active->attempt;
-  active_[run_id] = std::move(active);  // tracked before anything else can throw
-  store_.set_job(run_id, attempt, job);
+  Active& tracked = *active;
+  active_[run_id] = std::move(active);
+  record_job(tracked);
   emit({SchedulerEvent::Kind::Started, run_id, attempt, RunStatus::Running, {}, command});
   notify_changed();
+}
+
+// The job id in the store is for display and for `twinmix study` users; the attempt's provenance
+// gets it from the Active. A locked database delays it to a later tick.
+bool Scheduler::record_job(Active& active) {
+  try {
+    store_.set_job(active.run_id, active.attempt, active.job);
+    active.job_recorded = true;
+  } catch (const std::exception& e) {
+    report_error("recording the job of run " + active.run_id + ": " + e.what() +
+                 " (will try again)");
+  }
+  return active.job_recorded;
+}
+
+void Scheduler::record_jobs() {
+  for (auto& [run_id, active] : active_) {
+    if (!active->job_recorded && !record_job(*active)) return;  // the store still refuses
+  }
 }
 
 void Scheduler::handle(const BackendEvent& event) {

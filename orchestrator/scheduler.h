@@ -91,6 +91,8 @@ class Scheduler {
   std::string study_of(const std::string& run_id);
   void could_not_start(std::unique_ptr<Active> active, const std::string& why);
   void started(std::unique_ptr<Active> active, const std::string& job);
+  bool record_job(Active& active);
+  void record_jobs();
   void handle(const BackendEvent& event);
   void finish(Active& active, const ExitInfo& exit);
   void flush_progress();

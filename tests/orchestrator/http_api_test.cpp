@@ -181,13 +181,12 @@ TEST(HttpApi, CurvesInAnUnknownFormatAre400) {
   expect_json_error(c.Get(("/api/runs/" + run_id + "/curves?format=xml").c_str()), 400, "format");
 }
 
-// Disabled: flaky, failing about 1 run in 3 under the sanitizers (the cancel finds 2 runs queued
-// instead of 4, and only 4 of the 6 end cancelled). The cause is not found yet; the cancel
-// endpoint's other cases are in the tests above. Run it with --gtest_also_run_disabled_tests.
-TEST(HttpApi, DISABLED_CancelStopsTheStudysUnfinishedRuns) {
-  ::setenv("FAKE_SLEEP_S", "20", 1);
+// The children sleep 20 s, so two are running and four queued whenever the cancel comes. (The
+// variable was once unset right after the fixture was built, before any launch: the children then
+// ran in milliseconds and the counts depended on when the poll below saw two running.)
+TEST(HttpApi, CancelStopsTheStudysUnfinishedRuns) {
+  const testing::ScopedEnv slow("FAKE_SLEEP_S", "20");  // outlives the fixture's scheduler
   ServiceFixture f;
-  ::unsetenv("FAKE_SLEEP_S");
   auto c = f.client();
   const auto r = c.Post("/api/studies", study_body("slow").dump(), kJson);
   ASSERT_EQ(r->status, 201);

@@ -35,9 +35,9 @@ std::string read_events(int port, const std::function<bool(const std::string&)>&
 }
 
 TEST(HttpEvents, StoredEventsAndProgressArriveAsServerSentEvents) {
-  ::setenv("FAKE_SLEEP_S", "1", 1);
+  // Runs of a second, so that progress is flushed (and published) while they run.
+  const testing::ScopedEnv slow("FAKE_SLEEP_S", "1");  // outlives the fixture's scheduler
   ServiceFixture f;
-  ::unsetenv("FAKE_SLEEP_S");
   auto c = f.client();
   std::string stream;
   std::thread reader([&] {

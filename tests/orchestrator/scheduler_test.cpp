@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstring>
 
 #include "orchestrator/local_backend.h"
 #include "orchestrator/run_directory.h"
+#include "orchestrator/sqlite.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {
@@ -228,6 +230,86 @@ TEST_F(SchedulerTest, CancelStopsRunningAndQueuedRuns) {
   ASSERT_TRUE(testing::wait_for([&] { return count_events(store, stopped, "stopped") == 1; }, 5s));
   EXPECT_LT(std::chrono::steady_clock::now() - started, 5s);
   EXPECT_EQ(launch_count(), 1u);
+}
+
+// Launches like the local backend, then takes the database's write lock (BEGIN EXCLUSIVE on a
+// connection of its own) before the scheduler records what it launched, and holds it until
+// release: as when another process locks the database just after a launch. Both SQL calls run on
+// the scheduler's thread, the only one that calls the backend.
+class LockAfterLaunchBackend : public LocalBackend {
+ public:
+  LockAfterLaunchBackend(LocalBackendOptions options, const std::string& db)
+      : LocalBackend(std::move(options)), locker_(db, Database::Access::ReadWrite) {}
+  std::vector<LaunchOutcome> launch_batch(const std::vector<LaunchRequest>& requests) override {
+    std::vector<LaunchOutcome> out = LocalBackend::launch_batch(requests);
+    if (!locked_once_) {
+      locker_.exec("BEGIN EXCLUSIVE");
+      locked_once_ = true;
+      launched_in_locked_batch = requests.size();
+    }
+    return out;
+  }
+  std::vector<BackendEvent> poll(std::chrono::milliseconds timeout) override {
+    if (release && locked_once_ && !released) {
+      locker_.exec("COMMIT");
+      released = true;
+    }
+    return LocalBackend::poll(timeout);
+  }
+  std::atomic<bool> release{false}, released{false};
+  std::atomic<std::size_t> launched_in_locked_batch{0};
+
+ private:
+  Database locker_;
+  bool locked_once_ = false;
+};
+
+// Found by the exclusive-lock fault test: the store refused the job id of the first run of a
+// launch batch, the exception left the pass, and the second run, already launched, was never
+// tracked: it stayed `running` in the store with nobody waiting for it.
+TEST_F(SchedulerTest, ALockJustAfterALaunchLosesNoRunOfTheBatch) {
+  ::setenv("FAKE_SLEEP_S", "30", 1);
+  Store store(dir_ / "s.db", Store::Access::ReadWrite, 100ms);  // writes fail while it is locked
+  LocalBackendOptions local;
+  local.executable = fake_;
+  local.slots = 2;
+  local.stop_grace = 1000ms;
+  auto backend = std::make_unique<LockAfterLaunchBackend>(local, dir_ / "s.db");
+  LockAfterLaunchBackend& locking = *backend;
+  SchedulerOptions options;
+  options.tick = 50ms;
+  options.progress_flush = 50ms;
+  Scheduler s(store, std::move(backend), options);
+  std::atomic<int> refused_writes{0};
+  s.set_listener([&](const SchedulerEvent& e) {
+    if (e.kind == SchedulerEvent::Kind::Error) ++refused_writes;
+  });
+  ExpandedStudy study = grid();
+  study.points.resize(2);
+  s.submit(study);  // before start(): the first pass claims both runs and launches them together
+  s.start();
+  ASSERT_TRUE(testing::wait_for([&] { return refused_writes >= 2; }, 10s));
+  EXPECT_EQ(locking.launched_in_locked_batch, 2u);
+  locking.release = true;
+  // Both children sleep 30 s, so both are still running when the store accepts writes again.
+  for (const auto& point : study.points) {
+    const auto pid_file = RunDirectory(s.runs_root(), point.run_id).path() / "pid";
+    ASSERT_TRUE(testing::wait_for(
+        [&] {
+          const int pid = std::atoi(testing::read_text(pid_file).c_str());
+          return pid > 0 && store.run(point.run_id)->job == std::to_string(pid);
+        },
+        10s))
+        << point.run_id << ": its job id never reached the store";
+  }
+  EXPECT_TRUE(locking.released);
+  // Every run of the batch is tracked, so the cancel stops both children.
+  EXPECT_EQ(s.cancel(study.study_id).cancelled_running.size(), 2u);
+  for (const auto& point : study.points) {
+    EXPECT_TRUE(testing::wait_for(
+        [&] { return count_events(store, point.run_id, "stopped") == 1; }, 10s))
+        << point.run_id;
+  }
 }
 
 TEST_F(SchedulerTest, CancelFromAnotherProcessStopsASilentRun) {

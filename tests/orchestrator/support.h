@@ -91,10 +91,28 @@ inline nlohmann::json awkward_result() {
     "provenance": {"git_commit": "fake", "host": "fake-host"}})");
 }
 
+// Sets an environment variable for a scope and unsets it at the end. The local backend copies the
+// environment at each launch, on the scheduler's thread, so a variable meant for the children
+// must stay set until the scheduler has stopped: declare the guard before the scheduler (or the
+// fixture that holds it), so that it outlives it.
+class ScopedEnv {
+ public:
+  ScopedEnv(std::string name, const std::string& value) : name_(std::move(name)) {
+    ::setenv(name_.c_str(), value.c_str(), 1);
+  }
+  ~ScopedEnv() { ::unsetenv(name_.c_str()); }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  std::string name_;
+};
+
 // A stand-in for `twinmix run SCENE --out DIR --threads N --progress jsonl`, driven by the
 // environment: FAKE_RESULT (the result.json to write), FAKE_SLEEP_S (how long a run takes),
-// FAKE_LOG (a line per launch), FAKE_FAIL / FAKE_UNSTABLE (run id prefixes that fail with exit 1
-// and no result, or end unstable with exit 3).
+// FAKE_LOG (a line per launch), FAKE_GATE (a file: a run does not end before it exists),
+// FAKE_FAIL / FAKE_UNSTABLE (run id prefixes that fail with exit 1 and no result, or end unstable
+// with exit 3).
 inline std::string write_fake_child(const TempDir& dir) {
   const std::string path = dir / "fake-twinmix";
   write_text(path, R"(#!/bin/sh
@@ -105,6 +123,9 @@ echo $$ > "$out/pid"
 echo '{"event":"progress","t_s":0.5,"end_s":1,"step":5,"wall_s":0.01,"eta_s":0.01}' >&2
 echo "fake child: a line that is not progress" >&2
 sleep "${FAKE_SLEEP_S:-0}"
+if [ -n "$FAKE_GATE" ]; then
+  while [ ! -e "$FAKE_GATE" ]; do sleep 0.02; done
+fi
 if [ -n "$FAKE_FAIL" ] && [ "${id#$FAKE_FAIL}" != "$id" ]; then
   echo "fake child: deliberate failure" >&2
   exit 1

@@ -27,7 +27,8 @@ class FaultTest : public ::testing::Test {
     orc::testing::write_text(dir_ / "result.json", orc::testing::awkward_result().dump());
     ::setenv("FAKE_RESULT", (dir_ / "result.json").c_str(), 1);
     ::setenv("FAKE_SLEEP_S", "0", 1);
-    for (const char* name : {"FAKE_LOG", "FAKE_FAIL", "FAKE_UNSTABLE", "FAKE_HOG"}) ::unsetenv(name);
+    for (const char* name : {"FAKE_LOG", "FAKE_FAIL", "FAKE_UNSTABLE", "FAKE_HOG", "FAKE_GATE"})
+      ::unsetenv(name);
     // The fake child, and in front of it a run that allocates until it cannot (FAKE_HOG: run id
     // prefix); mawk then says "out of memory" and exits 2, as a real run's bad_alloc would.
     const std::string fake = orc::testing::write_fake_child(dir_);
@@ -39,7 +40,7 @@ class FaultTest : public ::testing::Test {
     std::filesystem::permissions(child_, std::filesystem::perms::owner_all);
   }
   void TearDown() override {
-    for (const char* name : {"FAKE_RESULT", "FAKE_SLEEP_S", "FAKE_HOG"}) ::unsetenv(name);
+    for (const char* name : {"FAKE_RESULT", "FAKE_SLEEP_S", "FAKE_HOG", "FAKE_GATE"}) ::unsetenv(name);
   }
 
   std::unique_ptr<orc::Scheduler> scheduler(orc::Store& store, std::size_t slots,
@@ -122,6 +123,11 @@ class SqliteShell {
     ::close(in[0]);
     in_ = in[1];
     if (rc != 0) pid_ = -1;
+    // Without a busy timeout the shell fails a BEGIN EXCLUSIVE that meets one of the scheduler's
+    // short writes ("database is locked"), and goes on to print the marker all the same.
+    const std::string timeout = ".timeout " + std::to_string(kBusyTimeoutMs) + "\n";
+    if (pid_ > 0 && ::write(in_, timeout.data(), timeout.size()) != ssize_t(timeout.size()))
+      pid_ = -1;
   }
   ~SqliteShell() {
     if (in_ >= 0) ::close(in_);  // end of input: the shell ends its transaction and exits
@@ -131,7 +137,8 @@ class SqliteShell {
     }
   }
   bool started() const { return pid_ > 0; }
-  // Sends SQL and waits until the shell has printed `marker` (a SELECT of it at the end).
+  // Sends SQL and waits until the shell has printed `marker` (a SELECT of it at the end). The
+  // shell goes on after an error, so a caller that needs the SQL to have worked checks errors().
   bool run(const std::string& sql, const std::string& marker) {
     const std::string text = sql + "\nSELECT '" + marker + "';\n";
     if (::write(in_, text.data(), text.size()) != ssize_t(text.size())) return false;
@@ -139,8 +146,15 @@ class SqliteShell {
         [&] { return orc::testing::read_text(out_).find(marker) != std::string::npos; }, 10s);
   }
   std::string output() const { return orc::testing::read_text(out_); }
+  // True when the shell reported an error ("Runtime error near line N: ...", "Parse error ...").
+  bool errors() const {
+    const std::string text = output();
+    return text.find("error") != std::string::npos || text.find("Error") != std::string::npos;
+  }
 
  private:
+  static constexpr int kBusyTimeoutMs = 10000;
+
   std::string out_;
   pid_t pid_ = -1;
   int in_ = -1;

@@ -86,28 +86,50 @@ TEST_F(FaultTest, ReaderHoldingAReadTransactionBlocksNoResult) {
   expect_still_working(store, *s);
 }
 
-// Found a bug: a run claimed in a scheduling pass whose next claim hit the lock was left `running`
-// in the store with no child behind it (Scheduler::launch_queued now launches what it claimed).
-// Disabled again: still flaky, failing about 1 run in 3 under the sanitizers (the study does not
-// settle in 30 s, or the probe write succeeds while the lock should be held). The cause is not
-// found yet. Run it with --gtest_also_run_disabled_tests.
-TEST_F(FaultTest, DISABLED_ExclusiveLockOfAnotherProcessDelaysResultsAndLosesNone) {
+// Another process takes the write lock while two runs compute and holds it until both have
+// ended: their results wait (writes fail meanwhile), and once it lets go every result is
+// imported and the queued runs run. Found two bugs: a claim that hit the lock dropped the runs
+// already claimed in that pass, and a job id the store refused just after a launch lost the
+// other runs launched with it (SchedulerTest.ALockJustAfterALaunchLosesNoRunOfTheBatch).
+TEST_F(FaultTest, ExclusiveLockOfAnotherProcessDelaysResultsAndLosesNone) {
   // A busy timeout far below the lock's length, so that writes really fail while it is held.
   orc::Store store(dir_ / "s.db", orc::Store::Access::ReadWrite, 100ms);
+  // The runs end once the gate exists, which is after the lock is taken. Set before start():
+  // each launch copies the environment on the scheduler's thread.
+  const std::string gate = dir_ / "gate";
+  ::setenv("FAKE_GATE", gate.c_str(), 1);
   auto s = scheduler(store, 2);
   s->start();
   const orc::ExpandedStudy grid = study("locked", 4);
-  ::setenv("FAKE_SLEEP_S", "1", 1);
   {
     SqliteShell locker(dir_, dir_ / "s.db");
     ASSERT_TRUE(locker.started());
     s->submit(grid);
+    std::vector<std::string> running;
     ASSERT_TRUE(orc::testing::wait_for(
-        [&] { return store.study_status(grid.study_id)->counts.running == 2; }, 10s));
+        [&] {
+          running.clear();
+          for (const auto& row : store.study_runs(grid.study_id))
+            if (row.run.status == RunStatus::Running) running.push_back(row.run.run_id);
+          return running.size() == 2;
+        },
+        10s));
     ASSERT_TRUE(locker.run("BEGIN EXCLUSIVE;", "locked")) << locker.output();
-    std::this_thread::sleep_for(2000ms);  // the running runs end meanwhile; their results wait
+    ASSERT_FALSE(locker.errors()) << "the lock was not taken: " << locker.output();
+    // Both runs end while it is held; their results cannot be written yet.
+    orc::testing::write_text(gate, "open");
+    for (const auto& run_id : running) {
+      const pid_t pid = pid_of_run(*s, run_id);
+      ASSERT_GT(pid, 0) << run_id;
+      ASSERT_TRUE(orc::testing::wait_for([&] { return orc::testing::process_gone(pid); }, 30s))
+          << run_id;
+    }
     EXPECT_THROW(store.add_event("probe", "a write while locked"), orc::StoreError);
+    const auto held = store.study_status(grid.study_id);  // reads go on under WAL
+    EXPECT_EQ(held->counts.completed, 0);
+    EXPECT_EQ(held->counts.running, 2);
     ASSERT_TRUE(locker.run("COMMIT;", "released"));
+    ASSERT_FALSE(locker.errors()) << locker.output();
   }
   ASSERT_TRUE(s->wait_until_settled(grid.study_id, 30s));
   expect_completed(store, run_ids(grid));
