@@ -22,6 +22,6 @@ if [ "${TWINMIX_SKIP_SANITIZERS:-0}" != 1 ]; then
   # above; under the sanitizers they take several times as long and reach no code that the unit
   # tests below do not already exercise.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -LE "validation|e2e|slow" \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -LE "validation|e2e|slow|known_failing" \
       -E "StudyCommand|ServeCommand|Conveying"
 fi

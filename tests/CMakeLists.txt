@@ -67,12 +67,12 @@ endforeach()
 twinmix_test_binary(reliability twinmix_orchestrator)
 
 # The stiff and extreme cases of the extruder through the real solver (a minute or two of one
-# core): labelled slow as well, so the sanitizer pass (scripts/test.sh) leaves them out. They
-# fail today (the 1.5 mm clearances are half a spacing at the coarse dp they can afford;
+# core). They fail today (the 1.5 mm clearances are half a spacing at the coarse dp they can afford;
 # docs/reliability.md, "Stiff and extreme cases"): labelled known_failing, which the test command
-# leaves out and names in its summary, until the solver meets the promises they assert.
+# leaves out (both passes) and names in its summary, until the solver meets the promises they
+# assert. One label only: gtest_discover_tests flattens a list of labels into property names.
 add_executable(extreme_cases_tests reliability/extreme_cases_test.cpp)
 target_link_libraries(extreme_cases_tests PRIVATE twinmix_run GTest::gtest_main)
 gtest_discover_tests(extreme_cases_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS "reliability;slow;known_failing" TIMEOUT 900
+                     PROPERTIES LABELS known_failing TIMEOUT 900
                      ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
