@@ -17,6 +17,9 @@ namespace orc = twinmix::orchestrator;
 constexpr int kMaxWorkers = 100000;
 constexpr double kMinPollS = 0.05;
 constexpr double kDefaultSlurmPollS = 5;
+// Local runs yield to the service's HTTP threads (and to the user's shell) when they saturate
+// the cores (docs/performance.md, HTTP load).
+constexpr int kLocalWorkerNice = 10;
 
 double seconds_flag(const Args& args, const std::string& flag, double fallback) {
   const std::string text = flag_value(args, flag, "");
@@ -40,6 +43,7 @@ BackendChoice local_backend(const Args& args, int threads) {
   orc::LocalBackendOptions local;
   local.executable = orc::current_executable();
   local.slots = std::size_t(workers);
+  local.nice = kLocalWorkerNice;
   return {std::make_unique<orc::LocalBackend>(local),
           std::to_string(workers) + " workers x " + std::to_string(threads) + " threads"};
 }

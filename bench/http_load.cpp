@@ -3,7 +3,10 @@
 // clients. Reports the latency of the polls (p50, p99, max) and how much slower the runs were.
 //
 // usage: twinmix_http_load TWINMIX_BINARY [--clients 100] [--interval-ms 100] [--dp 3.0]
-//                          [--end-s 3.0] [--repeat 1]
+//                          [--end-s 3.0] [--repeat 1] [--worker-nice 10] [--http-threads 128]
+//                          [--read-connections 4]
+// --worker-nice is the niceness the runs get (twinmix serve's default 10; 0: that of the
+// benchmark); the other two are the service's HttpOptions.
 // With --repeat R the quiet and the loaded measurement alternate R times (a shared machine
 // drifts); the slowdown is that of the summed run times, the latencies are of every request.
 // docs/api.md has the figures measured on the development machine and how to repeat them.
@@ -41,6 +44,9 @@ struct Settings {
   int interval_ms = 100;
   double dp_mm = 3.0, end_s = 3.0;
   int repeat = 1;
+  int worker_nice = 10;
+  int http_threads = int(twinmix::orchestrator::HttpOptions::kDefaultThreads);
+  int read_connections = 4;
 };
 
 struct Outcome {
@@ -88,9 +94,12 @@ Outcome measure(const Settings& s, int clients) {
     orc::LocalBackendOptions local;
     local.executable = s.twinmix;
     local.slots = 2;
+    local.nice = s.worker_nice;
     orc::Scheduler scheduler(store, std::make_unique<orc::LocalBackend>(local));
     orc::HttpOptions options;
     options.port = 0;
+    options.threads = std::size_t(s.http_threads);
+    options.read_connections = std::size_t(s.read_connections);
     orc::HttpService service(store, scheduler, options);
     scheduler.set_listener([&service](const orc::SchedulerEvent& e) { service.events().publish(e); });
     scheduler.start();
@@ -164,7 +173,8 @@ int main(int argc, char** argv) {
   Settings s;
   if (argc < 2) {
     std::cerr << "usage: twinmix_http_load TWINMIX_BINARY [--clients N] [--interval-ms MS] "
-                 "[--dp MM] [--end-s S]\n";
+                 "[--dp MM] [--end-s S] [--repeat R] [--worker-nice N] [--http-threads N] "
+                 "[--read-connections N]\n";
     return 2;
   }
   s.twinmix = argv[1];
@@ -176,14 +186,19 @@ int main(int argc, char** argv) {
     else if (flag == "--dp") s.dp_mm = std::stod(value);
     else if (flag == "--end-s") s.end_s = std::stod(value);
     else if (flag == "--repeat") s.repeat = std::stoi(value);
+    else if (flag == "--worker-nice") s.worker_nice = std::stoi(value);
+    else if (flag == "--http-threads") s.http_threads = std::stoi(value);
+    else if (flag == "--read-connections") s.read_connections = std::stoi(value);
     else {
       std::cerr << "unknown flag " << flag << "\n";
       return 2;
     }
   }
-  std::printf("two kneading runs (dp %.2g mm, %.3g s simulated) on two workers; %d clients polling "
-              "GET /api/studies/{id} every %d ms\n",
-              s.dp_mm, s.end_s, s.clients, s.interval_ms);
+  std::printf("two kneading runs (dp %.2g mm, %.3g s simulated) on two workers at nice %+d; %d "
+              "clients polling GET /api/studies/{id} every %d ms; %d HTTP threads, %d read "
+              "connections\n",
+              s.dp_mm, s.end_s, s.worker_nice, s.clients, s.interval_ms, s.http_threads,
+              s.read_connections);
   std::vector<double> quiet_runs, loaded_runs, latencies;
   std::size_t failed = 0;
   double loaded_elapsed = 0, quiet_child_cpu = 0, loaded_child_cpu = 0, loaded_self_cpu = 0;

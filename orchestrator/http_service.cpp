@@ -62,7 +62,8 @@ HttpService::HttpService(Store& store, Scheduler& scheduler, HttpOptions options
                                 "then carry Authorization: Bearer <token>");
   if (options_.threads == 0) throw std::invalid_argument("the server needs at least one thread");
   for (std::size_t i = 0; i < options_.read_connections; ++i)
-    readers_.push_back(std::make_unique<Store>(store_.path(), Store::Access::ReadOnly));
+    readers_.push_back({std::make_unique<Store>(store_.path(), Store::Access::ReadOnly),
+                        std::make_unique<AnswerCache>()});
   routes();
 }
 
@@ -70,7 +71,21 @@ HttpService::~HttpService() { stop(); }
 
 const Store& HttpService::reader() const {
   if (readers_.empty()) return store_;
-  return *readers_[next_reader_.fetch_add(1, std::memory_order_relaxed) % readers_.size()];
+  return *readers_[next_reader_.fetch_add(1, std::memory_order_relaxed) % readers_.size()].store;
+}
+
+void HttpService::answer_from(const Request& req, Response& res,
+                              const std::function<void(const Store&, Response&)>& compute) const {
+  if (readers_.empty()) return compute(store_, res);
+  const Reader& r =
+      readers_[next_reader_.fetch_add(1, std::memory_order_relaxed) % readers_.size()];
+  const std::int64_t version = r.store->data_version();  // read before the answer is computed
+  if (auto body = r.cache->find(req.path, version)) {
+    res.status = 200;
+    return res.set_content(std::move(*body), "application/json");
+  }
+  compute(*r.store, res);
+  if (res.status == 200) r.cache->keep(req.path, version, res.body);
 }
 
 void HttpService::routes() {
@@ -115,17 +130,21 @@ void HttpService::routes() {
   server_.Get("/api/health", [this](const Request&, Response& res) {
     send_json(res, 200, {{"status", "ok"}, {"schema_version", reader().schema_version()}});
   });
-  server_.Get("/api/studies", [this](const Request&, Response& res) {
-    json list = json::array();
-    for (const auto& s : reader().studies()) list.push_back(study_status_json(s));
-    send_json(res, 200, {{"studies", list}});
+  server_.Get("/api/studies", [this](const Request& req, Response& res) {
+    answer_from(req, res, [](const Store& db, Response& out) {
+      json list = json::array();
+      for (const auto& s : db.studies()) list.push_back(study_status_json(s));
+      send_json(out, 200, {{"studies", list}});
+    });
   });
   server_.Post("/api/studies",
                [this](const Request& req, Response& res) { submit_study(req, res); });
-  server_.Get(R"(/api/studies/([^/]+))",
-              [this](const Request& req, Response& res) { study(req, res); });
-  server_.Get(R"(/api/studies/([^/]+)/runs)",
-              [this](const Request& req, Response& res) { study_runs(req, res); });
+  server_.Get(R"(/api/studies/([^/]+))", [this](const Request& req, Response& res) {
+    answer_from(req, res, [&](const Store& db, Response& out) { study(db, req, out); });
+  });
+  server_.Get(R"(/api/studies/([^/]+)/runs)", [this](const Request& req, Response& res) {
+    answer_from(req, res, [&](const Store& db, Response& out) { study_runs(db, req, out); });
+  });
   server_.Post(R"(/api/studies/([^/]+)/cancel)",
                [this](const Request& req, Response& res) { cancel_study(req, res); });
   server_.Get(R"(/api/studies/([^/]+)/trends)",
@@ -171,9 +190,10 @@ void HttpService::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-std::optional<StudyRecord> HttpService::find_study(const std::string& id_or_name) const {
+std::optional<StudyRecord> HttpService::find_study(const Store& db,
+                                                   const std::string& id_or_name) const {
   if (id_or_name.empty() || id_or_name.size() > kMaxIdLength) return std::nullopt;
-  return reader().find_study(id_or_name);
+  return db.find_study(id_or_name);
 }
 
 void HttpService::submit_study(const Request& req, Response& res) {
@@ -221,21 +241,21 @@ void HttpService::submit_study(const Request& req, Response& res) {
   send_json(res, outcome.existed ? 200 : 201, out);
 }
 
-void HttpService::study(const Request& req, Response& res) {
-  const auto record = find_study(req.matches[1]);
+void HttpService::study(const Store& db, const Request& req, Response& res) const {
+  const auto record = find_study(db, req.matches[1]);
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
-  const auto status = reader().study_status(record->study_id);
+  const auto status = db.study_status(record->study_id);
   if (!status) return send_error(res, 404, "no study " + record->study_id);
   json out = study_status_json(*status);
   out["spec"] = record->spec;
   send_json(res, 200, out);
 }
 
-void HttpService::study_runs(const Request& req, Response& res) {
-  const auto record = find_study(req.matches[1]);
+void HttpService::study_runs(const Store& db, const Request& req, Response& res) const {
+  const auto record = find_study(db, req.matches[1]);
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
   json runs = json::array();
-  for (const auto& row : reader().study_runs(record->study_id)) runs.push_back(study_run_json(row));
+  for (const auto& row : db.study_runs(record->study_id)) runs.push_back(study_run_json(row));
   send_json(res, 200,
             {{"study_id", record->study_id},
              {"parameter_names", record->parameter_names},
@@ -243,7 +263,7 @@ void HttpService::study_runs(const Request& req, Response& res) {
 }
 
 void HttpService::cancel_study(const Request& req, Response& res) {
-  const auto record = find_study(req.matches[1]);
+  const auto record = find_study(reader(), req.matches[1]);
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
   const CancelOutcome out = scheduler_.cancel(record->study_id);
   json running = json::array();
@@ -257,7 +277,7 @@ void HttpService::cancel_study(const Request& req, Response& res) {
 // The hook for the trend checker (orchestrator/trends.h, issue 8): serve_command fills
 // HttpOptions::trends once the checker exists; until then the endpoint says so.
 void HttpService::trends(const Request& req, Response& res) {
-  const auto record = find_study(req.matches[1]);
+  const auto record = find_study(reader(), req.matches[1]);
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
   if (!options_.trends)
     return send_error(res, 501, "the trend checker is not built into this service yet");

@@ -16,6 +16,7 @@
 #include <vector>
 #include <atomic>
 
+#include "orchestrator/http_cache.h"
 #include "orchestrator/http_events.h"
 #include "orchestrator/http_in_process.h"
 #include "orchestrator/scheduler.h"
@@ -41,12 +42,16 @@ struct HttpOptions {
   std::size_t max_body_bytes = kDefaultMaxBodyBytes;
   std::size_t threads = kDefaultThreads;
   // Read-only connections the handlers read through (WAL: never blocked by the scheduler's
-  // writes, nor by each other); 0 reads through the writing Store.
+  // writes, nor by each other), each with the answers it gave while the database was unchanged;
+  // 0 reads through the writing Store, and keeps no answers.
   std::size_t read_connections = 4;
   TrendEvaluator trends;  // empty: /trends answers 501
 };
 
 class HttpService {
+  using Request = httplib::Request;
+  using Response = httplib::Response;
+
  public:
   // Throws std::invalid_argument when the options are unsafe (a non-loopback host without token).
   HttpService(Store& store, Scheduler& scheduler, HttpOptions options);
@@ -69,19 +74,28 @@ class HttpService {
  private:
   void routes();
   void submit_study(const httplib::Request& req, httplib::Response& res);
-  void study(const httplib::Request& req, httplib::Response& res);
-  void study_runs(const httplib::Request& req, httplib::Response& res);
+  void study(const Store& db, const httplib::Request& req, httplib::Response& res) const;
+  void study_runs(const Store& db, const httplib::Request& req, httplib::Response& res) const;
   void cancel_study(const httplib::Request& req, httplib::Response& res);
   void trends(const httplib::Request& req, httplib::Response& res);
   void run(const httplib::Request& req, httplib::Response& res);
   void curves(const httplib::Request& req, httplib::Response& res);
-  std::optional<StudyRecord> find_study(const std::string& id_or_name) const;
+  std::optional<StudyRecord> find_study(const Store& db, const std::string& id_or_name) const;
+  // A read connection and the answers it gave.
+  struct Reader {
+    std::unique_ptr<Store> store;  // null: the writing Store, and no cache
+    std::unique_ptr<AnswerCache> cache;
+  };
   // A read-only connection for this request, in turn.
   const Store& reader() const;
+  // Answers a GET whose body is a function of the database alone: from the cache of a read
+  // connection while the database is unchanged, else by `compute` (whose 200 is kept).
+  void answer_from(const Request& req, Response& res,
+                   const std::function<void(const Store&, Response&)>& compute) const;
 
   Store& store_;
   Scheduler& scheduler_;
-  std::vector<std::unique_ptr<Store>> readers_;
+  std::vector<Reader> readers_;
   mutable std::atomic<std::size_t> next_reader_{0};
   HttpOptions options_;
   EventHub events_;

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -22,6 +23,7 @@ namespace {
 constexpr std::size_t kTailLines = 20;
 constexpr std::size_t kReadChunk = 1 << 16;
 constexpr auto kReapInterval = std::chrono::milliseconds(20);  // after a child's output ends
+constexpr int kMaxNice = 19;
 
 std::string shell_quote(const std::string& s) {
   if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
@@ -132,6 +134,9 @@ std::string LocalBackend::launch(const LaunchRequest& request) {
   rlimit memory_limit{RLIM_INFINITY, RLIM_INFINITY};
   if (options_.memory_limit_bytes > 0)
     memory_limit.rlim_cur = memory_limit.rlim_max = rlim_t(options_.memory_limit_bytes);
+  errno = 0;
+  const int own_nice = ::getpriority(PRIO_PROCESS, 0);  // -1 is a valid niceness: errno tells
+  const int child_nice = std::min(kMaxNice, (errno == 0 ? own_nice : 0) + options_.nice);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -150,6 +155,8 @@ std::string LocalBackend::launch(const LaunchRequest& request) {
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
     if (memory_limit.rlim_cur != RLIM_INFINITY) ::setrlimit(RLIMIT_AS, &memory_limit);
+    // The child is one thread here; the threads the run starts inherit its niceness.
+    if (options_.nice != 0) ::setpriority(PRIO_PROCESS, 0, child_nice);
     ::dup2(null_fd, 0);
     ::dup2(log_fd, 1);
     ::dup2(out[1], 2);

@@ -2,8 +2,8 @@
 // crash ends one run, not the service. The child gets its own process group (cancel signals the
 // whole group), dies with the orchestrator (PR_SET_PDEATHSIG: a killed orchestrator leaves no
 // orphans writing into run directories), has OMP_NUM_THREADS and --threads set to the threads per
-// run, stdout into the attempt's log and stderr through a pipe: progress lines are parsed, every
-// line is appended to the log.
+// run, the niceness of LocalBackendOptions::nice, stdout into the attempt's log and stderr
+// through a pipe: progress lines are parsed, every line is appended to the log.
 #pragma once
 
 #include <sys/types.h>
@@ -27,6 +27,9 @@ struct LocalBackendOptions {
   // own "out of memory" error instead of pushing the machine, and the service with it, into swap
   // or the OOM killer.
   std::size_t memory_limit_bytes = 0;
+  // Added to each child's niceness (setpriority; at most 19): on cores the runs saturate, the
+  // service's HTTP threads then preempt them rather than wait behind them. 0: as this process.
+  int nice = 0;
 };
 
 class LocalBackend : public Backend {

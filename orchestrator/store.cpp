@@ -99,6 +99,12 @@ int Store::schema_version() const {
   return s.step() ? int(s.integer(0)) : 0;
 }
 
+std::int64_t Store::data_version() const {
+  std::lock_guard lock(mutex_);
+  auto s = db_->prepare("PRAGMA data_version");
+  return s.step() ? s.integer(0) : -1;
+}
+
 std::string Store::integrity_check() const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare("PRAGMA integrity_check");

@@ -143,6 +143,9 @@ class Store {
   const std::string& path() const { return path_; }
   int schema_version() const;
   std::string integrity_check() const;  // "ok" when PRAGMA integrity_check finds nothing
+  // PRAGMA data_version: changes when another connection, of this process or another, commits
+  // to the database; while it stays the same, what this connection reads stays the same.
+  std::int64_t data_version() const;
 
   // --- studies
   // Records the study and its runs in one transaction: new runs are queued, completed and unstable

@@ -205,6 +205,57 @@ TEST(HttpApi, CancelStopsTheStudysUnfinishedRuns) {
   EXPECT_EQ(status["state"], "cancelled");
 }
 
+std::size_t runs_in(httplib::Client& c, const std::string& study_path, const std::string& status) {
+  std::size_t n = 0;
+  const json runs = body_json(c.Get((study_path + "/runs").c_str()));
+  for (const auto& run : runs["runs"]) n += run["status"] == status;
+  return n;
+}
+
+// The status answers are kept while the database is unchanged; a commit by any other
+// connection (here one that is neither the service's nor its scheduler's, as `twinmix study
+// cancel` in another process would be) is seen by the next request.
+TEST(HttpApi, StatusAnswersFollowACommitOfAnotherConnection) {
+  const testing::ScopedEnv slow("FAKE_SLEEP_S", "20");  // outlives the fixture's scheduler
+  ServiceFixture f;
+  auto c = f.client();
+  const std::string id = body_json(c.Post("/api/studies", study_body("seen").dump(), kJson))["study_id"];
+  const std::string path = "/api/studies/" + id;
+  ASSERT_TRUE(testing::wait_for(
+      [&] { return body_json(c.Get(path.c_str()))["counts"]["running"] == 2; }, 10s));
+  for (int i = 0; i < 8; ++i) {  // every read connection has the answer now
+    EXPECT_EQ(body_json(c.Get(path.c_str()))["counts"]["queued"], 4);
+    EXPECT_EQ(body_json(c.Get("/api/studies"))["studies"][0]["counts"]["queued"], 4);
+    EXPECT_EQ(runs_in(c, path, "running"), 2u);
+  }
+  Store other(f.dir / "service.db");
+  EXPECT_EQ(other.cancel_study(id).cancelled_queued, 4u);
+  for (int i = 0; i < 8; ++i) {
+    const json status = body_json(c.Get(path.c_str()));
+    EXPECT_EQ(status["counts"]["queued"], 0);
+    EXPECT_EQ(status["counts"]["cancelled"], 6);
+    EXPECT_EQ(body_json(c.Get("/api/studies"))["studies"][0]["counts"]["cancelled"], 6);
+    EXPECT_EQ(runs_in(c, path, "cancelled"), 6u);
+  }
+}
+
+TEST(AnswerCache, AnAnswerIsFoundOnlyAtTheVersionItWasKeptAt) {
+  AnswerCache cache;
+  EXPECT_FALSE(cache.find("/a", 1));
+  cache.keep("/a", 1, "one");
+  cache.keep("/b", 1, "bee");
+  EXPECT_EQ(cache.find("/a", 1), "one");
+  EXPECT_EQ(cache.find("/b", 1), "bee");
+  EXPECT_FALSE(cache.find("/a", 2));
+  cache.keep("/a", 2, "two");  // a new version drops the answers of the old one
+  EXPECT_EQ(cache.find("/a", 2), "two");
+  EXPECT_FALSE(cache.find("/b", 2));
+  EXPECT_FALSE(cache.find("/a", 1));
+  cache.keep("/a", 1, "late");  // a slow thread's answer at the old version: misses, never stale
+  EXPECT_FALSE(cache.find("/a", 2));
+  EXPECT_EQ(cache.find("/a", 1), "late");
+}
+
 TEST(HttpApi, TrendsAnswer501UntilTheCheckerIsWiredAndItsResultWhenItIs) {
   {
     ServiceFixture f;

@@ -4,6 +4,7 @@
 #include "orchestrator/scheduler.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <atomic>
 #include <csignal>
@@ -402,6 +403,27 @@ TEST_F(SchedulerTest, ASilentChildDiesWithItsOrchestrator) {
   ASSERT_TRUE(started);
   EXPECT_TRUE(testing::wait_for([&] { return testing::process_gone(child); }, 1s));
   ::kill(-child, SIGKILL);  // its `sleep`, in the child's process group
+}
+
+TEST_F(SchedulerTest, WorkersRunAtTheNicenessOfTheBackend) {
+  constexpr int kNice = 7;
+  Store store(dir_ / "s.db");
+  LocalBackendOptions local;
+  local.executable = fake_;
+  local.nice = kNice;
+  SchedulerOptions options;
+  options.tick = 50ms;
+  Scheduler s(store, std::make_unique<LocalBackend>(local), options);
+  s.start();
+  ExpandedStudy study = grid();
+  study.points.resize(1);
+  s.submit(study);
+  ASSERT_TRUE(s.wait_until_settled(study.study_id, 10s));
+  errno = 0;
+  const int own = ::getpriority(PRIO_PROCESS, 0);
+  ASSERT_EQ(errno, 0);
+  const auto nice_file = RunDirectory(s.runs_root(), study.points[0].run_id).path() / "nice";
+  EXPECT_EQ(std::atoi(testing::read_text(nice_file).c_str()), std::min(19, own + kNice));
 }
 
 TEST_F(SchedulerTest, OneOrchestratorPerDatabase) {

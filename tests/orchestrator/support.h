@@ -119,6 +119,7 @@ inline std::string write_fake_child(const TempDir& dir) {
 out="$4"
 id=$(basename "$out")
 echo $$ > "$out/pid"
+nice > "$out/nice"
 [ -n "$FAKE_LOG" ] && echo "$id" >> "$FAKE_LOG"
 echo '{"event":"progress","t_s":0.5,"end_s":1,"step":5,"wall_s":0.01,"eta_s":0.01}' >&2
 echo "fake child: a line that is not progress" >&2
