@@ -20,6 +20,7 @@ constexpr double kDefaultSlurmPollS = 5;
 // Local runs yield to the service's HTTP threads (and to the user's shell) when they saturate
 // the cores (docs/performance.md, HTTP load).
 constexpr int kLocalWorkerNice = 10;
+constexpr int kMaxMemoryLimitMb = 1 << 24;  // 16 TiB
 
 double seconds_flag(const Args& args, const std::string& flag, double fallback) {
   const std::string text = flag_value(args, flag, "");
@@ -44,6 +45,10 @@ BackendChoice local_backend(const Args& args, int threads) {
   local.executable = orc::current_executable();
   local.slots = std::size_t(workers);
   local.nice = kLocalWorkerNice;
+  // MiB of address space per run (RLIMIT_AS; 0 = no limit): a run that needs more fails alone,
+  // with its reason, instead of taking the machine and the service into swap.
+  local.memory_limit_bytes =
+      std::size_t(int_flag(args, "--memory-limit-mb", 0, 0, kMaxMemoryLimitMb)) << 20;
   return {std::make_unique<orc::LocalBackend>(local),
           std::to_string(workers) + " workers x " + std::to_string(threads) + " threads"};
 }

@@ -33,6 +33,7 @@ constexpr const char* kUsage =
     "                     [--cors-origin ORIGIN] [--max-body-bytes B] [--http-threads H]\n"
     "                     [--runs-dir DIR] [--backend local|slurm] [--partition P] [--account A]\n"
     "                     [--slurm-poll-s S] [--checkpoint-every-s WALL_S (default 600)]\n"
+    "                     [--memory-limit-mb MB (local workers; default none)]\n"
     "  Binding to an address other than loopback requires --token; mutating requests then need\n"
     "  'Authorization: Bearer T'. --web defaults to the web/ folder of the source tree.\n";
 

@@ -40,6 +40,7 @@ constexpr const char* kUsage =
     "                     [--max-attempts K] [--runs-dir DIR] [--dry-run]\n"
     "                     [--backend local|slurm] [--partition P] [--account A]\n"
     "                     [--slurm-poll-s S] [--checkpoint-every-s WALL_S (default 600)]\n"
+    "                     [--memory-limit-mb MB (local workers; default none)]\n"
     "       twinmix study explain RUN_ID --db FILE\n"
     "       twinmix study cancel STUDY --db FILE\n";
 
