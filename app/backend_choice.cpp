@@ -16,27 +16,12 @@ namespace orc = twinmix::orchestrator;
 
 constexpr int kMaxWorkers = 100000;
 constexpr double kMinPollS = 0.05;
+constexpr double kMaxPollS = 3600;
 constexpr double kDefaultSlurmPollS = 5;
 // Local runs yield to the service's HTTP threads (and to the user's shell) when they saturate
 // the cores (docs/performance.md, HTTP load).
 constexpr int kLocalWorkerNice = 10;
 constexpr int kMaxMemoryLimitMb = 1 << 24;  // 16 TiB
-
-double seconds_flag(const Args& args, const std::string& flag, double fallback) {
-  const std::string text = flag_value(args, flag, "");
-  if (text.empty()) return fallback;
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(value) || value < kMinPollS)
-    throw std::invalid_argument(flag +
-                                " needs a number of seconds >= " + std::to_string(kMinPollS));
-  return value;
-}
 
 BackendChoice local_backend(const Args& args, int threads) {
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
@@ -59,7 +44,8 @@ BackendChoice slurm_backend(const Args& args, int threads) {
   slurm.partition = flag_value(args, "--partition", "");
   slurm.account = flag_value(args, "--account", "");
   slurm.throttle = has_flag(args, "--workers") ? int_flag(args, "--workers", 1, 1, kMaxWorkers) : 0;
-  const double poll_s = seconds_flag(args, "--slurm-poll-s", kDefaultSlurmPollS);
+  const double poll_s =
+      number_flag(args, "--slurm-poll-s", kDefaultSlurmPollS, kMinPollS, kMaxPollS);
   slurm.state_poll = std::chrono::milliseconds(std::lround(poll_s * 1000));
   slurm.log_poll = std::min(slurm.log_poll, slurm.state_poll);
   std::string description = "SLURM job arrays, " + std::to_string(threads) + " CPUs per task";
