@@ -34,6 +34,7 @@ constexpr const char* kUsage =
     "                     [--runs-dir DIR] [--backend local|slurm] [--partition P] [--account A]\n"
     "                     [--slurm-poll-s S] [--checkpoint-every-s WALL_S (default 600)]\n"
     "                     [--memory-limit-mb MB (local workers; default none)]\n"
+    "                     [--keep-alive-requests R (requests per connection; default 1)]\n"
     "  Binding to an address other than loopback requires --token; mutating requests then need\n"
     "  'Authorization: Bearer T'. --web defaults to the web/ folder of the source tree.\n";
 
@@ -74,6 +75,8 @@ int serve_command(const Args& args) {
                                              1 << 30));
   http.threads = std::size_t(
       int_flag(args, "--http-threads", int(orc::HttpOptions::kDefaultThreads), 1, 4096));
+  http.keep_alive_max_requests = std::size_t(int_flag(
+      args, "--keep-alive-requests", int(orc::HttpOptions::kDefaultKeepAliveMaxRequests), 1, 1000000));
   http.trends = orc::trends_for_study;
 
   // Signals are taken by sigwait() on this thread only; every thread started below inherits

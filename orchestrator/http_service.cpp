@@ -23,7 +23,6 @@ using httplib::Response;
 // cpp-httplib listens with a backlog of 5, which drops connections when many clients connect at
 // once; the socket is listened on again with this backlog once bound.
 constexpr int kListenBacklog = 512;
-constexpr std::size_t kKeepAliveMaxRequests = 10000;
 constexpr std::size_t kMaxIdLength = 128;
 
 bool is_hex_id(const std::string& id) {
@@ -92,7 +91,7 @@ void HttpService::routes() {
   const std::size_t threads = options_.threads;
   server_.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   server_.set_payload_max_length(options_.max_body_bytes);
-  server_.set_keep_alive_max_count(kKeepAliveMaxRequests);
+  server_.set_keep_alive_max_count(options_.keep_alive_max_requests);
   server_.set_socket_options([this](socket_t sock) {
     int yes = 1;
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);

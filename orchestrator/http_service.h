@@ -33,6 +33,8 @@ struct HttpOptions {
   // Enough for a hundred polling clients plus open event streams, each holding a thread while
   // its connection is kept alive.
   static constexpr std::size_t kDefaultThreads = 128;
+  // One request per connection: see keep_alive_max_requests.
+  static constexpr std::size_t kDefaultKeepAliveMaxRequests = 1;
 
   std::string host = "127.0.0.1";
   int port = 8080;  // 0: any free port (see HttpService::port())
@@ -45,6 +47,12 @@ struct HttpOptions {
   // writes, nor by each other), each with the answers it gave while the database was unchanged;
   // 0 reads through the writing Store, and keeps no answers.
   std::size_t read_connections = 4;
+  // Requests one connection may carry (1: every response closes its connection). cpp-httplib
+  // 0.11 waits for a kept-alive connection's next request by polling its socket every 11 ms:
+  // each idle kept-alive connection costs about 90 wake-ups a second, more than reconnecting
+  // for each request unless a client polls faster than about 3 times a second
+  // (docs/performance.md, "HTTP load").
+  std::size_t keep_alive_max_requests = kDefaultKeepAliveMaxRequests;
   TrendEvaluator trends;  // empty: /trends answers 501
 };
 
