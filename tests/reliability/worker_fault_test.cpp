@@ -177,9 +177,9 @@ TEST_F(FaultTest, DiskFullWhileWritingResultsDelaysThemAndLosesNone) {
       ASSERT_TRUE(shell.run("PRAGMA wal_checkpoint(TRUNCATE);", "checkpointed")) << shell.output();
     }
     fill(disk + "/filler");  // the running runs end while no result can be written
-    std::this_thread::sleep_for(2000ms);
+    EXPECT_TRUE(orc::testing::wait_for([&] { return store_errors.load() > 0; }, 20s))
+        << "no write failed: the disk was not full for the store";
     EXPECT_THROW(store.add_event("probe", std::string(1 << 20, 'x')), orc::StoreError);
-    EXPECT_GT(store_errors.load(), 0) << "no write failed: the disk was not full for the store";
     std::filesystem::remove(disk + "/filler");
     ASSERT_TRUE(s->wait_until_settled(grid.study_id, 30s));
     expect_completed(store, run_ids(before));
