@@ -1,0 +1,131 @@
+// The instability detector of every run (solver/run/stability.cpp, docs/physics.md "Stability
+// checks"): a healthy state passes; each bound, broken by one particle of a resting channel
+// between two walls, stops the run with that bound's reason, the particle's id and its position.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "solver/run/run.h"
+#include "solver/run/stability.h"
+#include "solver/sph/simulation.h"
+
+namespace twinmix::run {
+namespace {
+
+// A channel of height 1 mm (walls at y = 0 and y = H, three adami layers behind each), dp 0.1 mm,
+// at rest: c = 10 x 1 mm/s.
+scene::Scene channel_scene() {
+  auto r = scene::resolve({{"geometry", {{"element", "channel"}}},
+                           {"resolution", {{"dp_mm", 0.1}}},
+                           {"drive", {{"wall_speed_m_s", 1e-3}}}});
+  EXPECT_TRUE(r.ok());
+  return r.scene;
+}
+
+class StabilityCheck : public ::testing::Test {
+ protected:
+  StabilityCheck()
+      : scene_(channel_scene()), sim_(scene_, build_setup(scene_)), rest_(sim_.particles()) {}
+
+  // The check of the resting state with fluid particle `i` (storage index) changed by `edit`.
+  template <class Edit>
+  std::optional<Instability> check_with(std::size_t i, Edit edit) {
+    sph::Particles state = rest_;
+    edit(state, i);
+    sim_.restore(state, 0.25, 7, sim_.last_dt());
+    return check_stability(sim_, scene_.stability);
+  }
+
+  double dp() const { return sim_.constants().dp_m; }
+  double height() const { return sim_.domain().hi[1]; }
+
+  scene::Scene scene_;
+  sph::Simulation sim_;
+  const sph::Particles rest_;
+};
+
+// A particle in the middle of the channel's height, away from both walls.
+std::size_t middle_particle(const sph::Particles& ps, double height_m) {
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < ps.n_fluid; ++i)
+    if (std::abs(ps.y[i] - height_m / 2) < std::abs(ps.y[best] - height_m / 2)) best = i;
+  return best;
+}
+
+TEST_F(StabilityCheck, ARestingChannelPasses) {
+  EXPECT_FALSE(check_stability(sim_, scene_.stability).has_value());
+}
+
+TEST_F(StabilityCheck, NonFiniteDensityStopsTheRunAndSaysWhenAndWho) {
+  const std::size_t i = middle_particle(sim_.particles(), height());
+  const auto bad = check_with(i, [](sph::Particles& ps, std::size_t k) {
+    ps.rho[k] = std::numeric_limits<double>::quiet_NaN();
+  });
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_NE(bad->what.find("non-finite"), std::string::npos) << bad->what;
+  EXPECT_EQ(bad->t_s, 0.25);
+  EXPECT_EQ(bad->step, 7u);
+  EXPECT_EQ(bad->particle, sim_.particles().id[i]);
+  EXPECT_EQ(bad->y_m, sim_.particles().y[i]);
+}
+
+TEST_F(StabilityCheck, DensityDeviationBeyondTheBound) {
+  const double bound = scene_.stability.max_density_deviation;
+  const std::size_t i = middle_particle(sim_.particles(), height());
+  const auto bad = check_with(i, [&](sph::Particles& ps, std::size_t k) {
+    ps.rho[k] *= 1 + 1.5 * bound;
+  });
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_NE(bad->what.find("density deviation"), std::string::npos) << bad->what;
+  // Just inside the bound passes.
+  EXPECT_FALSE(check_with(i, [&](sph::Particles& ps, std::size_t k) {
+    ps.rho[k] *= 1 + 0.5 * bound;
+  }).has_value());
+}
+
+TEST_F(StabilityCheck, ASpeedAboveTheSpeedOfSound) {
+  const double c = sim_.constants().c_m_s;
+  const std::size_t i = middle_particle(sim_.particles(), height());
+  const auto bad = check_with(i, [&](sph::Particles& ps, std::size_t k) { ps.vz[k] = 1.01 * c; });
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_NE(bad->what.find("exceeds the speed of sound"), std::string::npos) << bad->what;
+}
+
+TEST_F(StabilityCheck, AParticleMoreThanTheBoundBehindAWallSurface) {
+  const double bound_dp = scene_.stability.max_wall_penetration_dp;
+  const std::size_t i = middle_particle(sim_.particles(), height());
+  // The lower wall's surface is y = 0; its layers lie at -0.5, -1.5, -2.5 dp.
+  const auto bad = check_with(i, [&](sph::Particles& ps, std::size_t k) {
+    ps.y[k] = -(bound_dp + 0.3) * dp();
+  });
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_NE(bad->what.find("inside a solid"), std::string::npos) << bad->what;
+  // Less deep than the bound passes.
+  EXPECT_FALSE(check_with(i, [&](sph::Particles& ps, std::size_t k) {
+    ps.y[k] = -(bound_dp - 0.3) * dp();
+  }).has_value());
+}
+
+TEST_F(StabilityCheck, AParticleOutsideTheWallsHasEscaped) {
+  const std::size_t i = middle_particle(sim_.particles(), height());
+  const auto bad = check_with(i, [&](sph::Particles& ps, std::size_t k) {
+    ps.y[k] = height() + 10 * dp();  // beyond the upper wall's deepest layer
+  });
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_NE(bad->what.find("escaped"), std::string::npos) << bad->what;
+}
+
+TEST_F(StabilityCheck, TheLowestIndexOfSeveralIsReported) {
+  const std::size_t n = sim_.particles().n_fluid;
+  const auto bad = check_with(n - 1, [&](sph::Particles& ps, std::size_t) {
+    ps.rho[n - 1] = std::numeric_limits<double>::infinity();
+    ps.rho[n / 2] = std::numeric_limits<double>::infinity();
+  });
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_EQ(bad->particle, sim_.particles().id[n / 2]);
+}
+
+}  // namespace
+}  // namespace twinmix::run
