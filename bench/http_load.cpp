@@ -5,7 +5,7 @@
 // that the service's CPU time and the clients' are measured apart: a real deployment's clients
 // are browsers and scripts elsewhere.
 //
-// usage: twinmix_http_load TWINMIX_BINARY [--clients 100] [--interval-ms 100] [--dp 3.0]
+// usage: twinmix_http_load TWINMIX_BINARY [--clients 100] [--interval-ms 1000] [--dp 3.0]
 //                          [--end-s 3.0] [--repeat 1] [--worker-nice 10] [--http-threads 128]
 //                          [--read-connections 4] [--keep-alive-max 1]
 // --worker-nice is the niceness the runs get (twinmix serve's default 10; 0: that of the
@@ -49,7 +49,7 @@ using Clock = std::chrono::steady_clock;
 struct Settings {
   std::string twinmix;
   int clients = 100;
-  int interval_ms = 100;
+  int interval_ms = 1000;  // once a second: 5 x the dashboard's fallback poll (it follows /api/events)
   double dp_mm = 3.0, end_s = 3.0;
   int repeat = 1;
   int worker_nice = 10;
