@@ -132,6 +132,17 @@ std::vector<WallPoint> impeller_layer(const Impeller& imp, LayerCurves& curves, 
     Sweep sweep{imp.axis(), piece.z0_m, piece.z1_m, piece.phase0_rad + offset, piece.twist_rad_m};
     sweep.edge_at_start = edge_before(k);
     sweep.edge_at_end = edge_before(k + 1);
+    // A row ending on the rim of an exposed face (the neighbour does not cover it) stops on the
+    // corner line of its layer, `depth` short of the face: the face's layer continues it there.
+    const AxialPiece& before = pieces[(k + pieces.size() - 1) % pieces.size()];
+    const AxialPiece& after = pieces[(k + 1) % pieces.size()];
+    const bool step_start = step_before(k), step_end = step_before(k + 1);
+    sweep.edge_inset_m = [&imp, &before, &after, step_start, step_end, offset,
+                          depth](const Vec2& q, bool at_end) {
+      if (!(at_end ? step_end : step_start)) return 0.0;
+      const double other_phase = (at_end ? after.phase0_rad : before.end_phase()) + offset;
+      return imp.profile().contains(rotate(q, -other_phase)) ? 0.0 : depth;
+    };
     auto rows = sample_sweep(curves.get(piece.twist_rad_m, depth), sweep, dp, true);
     tilt_edge_normals(imp, piece, pieces[(k + pieces.size() - 1) % pieces.size()],
                       pieces[(k + 1) % pieces.size()], step_before(k), step_before(k + 1), rows);

@@ -159,14 +159,21 @@ std::vector<WallPoint> sample_sweep(const ClosedCurve& curve, const Sweep& sweep
     Eigen::Vector3d normal(t.y(), -t.x(), k * t.dot(c));
     normal.normalize();
     if (!fluid_outside) normal = -normal;
-    // Positions along the row: on an edge end, half a spacing short of any other end.
-    const int n = intervals_along(length * std::hypot(1.0, k * c.norm()), dp_m);
+    // Positions along the row: on an edge end, half a spacing short of any other end; an edge
+    // end that is the rim of an exposed face is moved in by the layer's depth (edge_inset_m).
     const bool at_start = sweep.edge_at_start, at_end = sweep.edge_at_end;
+    const auto inset = [&](bool end) {
+      if (!sweep.edge_inset_m || !(end ? at_end : at_start)) return 0.0;
+      return sweep.edge_inset_m(rotate(c, sweep.phase0_rad + k * (end ? length : 0.0)), end);
+    };
+    const double z_start = sweep.z0_m + inset(false), row_length = length - inset(true) - inset(false);
+    if (row_length < 0) continue;
+    const int n = intervals_along(row_length * std::hypot(1.0, k * c.norm()), dp_m);
     const int points = at_start && at_end ? n + 1 : n;
-    const double step = length / (at_start == at_end ? n : n - 0.5);
+    const double step = row_length / (at_start == at_end ? n : n - 0.5);
     const double first = at_start ? 0 : 0.5;
     for (int m = 0; m < points; ++m) {
-      const double z = sweep.z0_m + (first + m) * step;
+      const double z = z_start + (first + m) * step;
       const double phi = sweep.phase0_rad + k * (z - sweep.z0_m);
       const Vec2 at = sweep.axis_m + rotate(c, phi);
       const Vec2 n_xy = rotate(Vec2(normal.x(), normal.y()), phi);

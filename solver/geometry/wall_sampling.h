@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <functional>
 #include <vector>
 
 #include "solver/geometry/booy_profile.h"
@@ -29,6 +30,12 @@ struct Sweep {
   double phase0_rad = 0;
   double twist_rad_m = 0;
   bool edge_at_start = false, edge_at_end = false;
+  // How far short of an edge end the row through a point of the curve stops (the point given
+  // relative to the axis, turned to that end; at_end false for the start): a dummy layer at depth
+  // d below a convex edge (the rim of an exposed face) turns into the face's layer at d below
+  // the face, so its rows must end on that corner line, d short of the end (docs/physics.md,
+  // "Walls"). Empty: every row runs to the end.
+  std::function<double(const Vec2& at_end_point, bool at_end)> edge_inset_m;
 };
 
 // Particles in rows along the sweep lines (helices; straight lines when k = 0). The rows are
