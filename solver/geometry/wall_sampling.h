@@ -35,7 +35,7 @@ struct Sweep {
   // d below a convex edge (the rim of an exposed face) turns into the face's layer at d below
   // the face, so its rows must end on that corner line, d short of the end (docs/physics.md,
   // "Walls"). Empty: every row runs to the end.
-  std::function<double(const Vec2& at_end_point, bool at_end)> edge_inset_m;
+  std::function<double(const Vec2& at_end_point, bool at_end)> edge_inset_m = nullptr;
 };
 
 // Particles in rows along the sweep lines (helices; straight lines when k = 0). The rows are
