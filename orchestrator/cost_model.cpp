@@ -11,7 +11,8 @@ namespace twinmix::orchestrator {
 double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps) {
   const double per_step = double(fluid_particles) * kCoreSecondsPerFluidParticleStep +
                           double(wall_particles) * kCoreSecondsPerWallParticleStep;
-  return steps * per_step + double(fluid_particles + wall_particles) * kCoreSecondsPerParticleSetup;
+  return steps * per_step * kRunOverBenchStepCost +
+         double(fluid_particles + wall_particles) * kCoreSecondsPerParticleSetup;
 }
 
 CostEstimate estimate_cost(const nlohmann::json& resolved_scene) {

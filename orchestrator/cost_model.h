@@ -28,8 +28,13 @@ struct CostEstimate {
 constexpr double kCoreSecondsPerFluidParticleStep = 4.7e-6;
 constexpr double kCoreSecondsPerWallParticleStep = 0.57e-6;
 constexpr double kCoreSecondsPerParticleSetup = 10e-6;
+// A step of a whole run costs more than the bench's bare step from rest: its outputs (error
+// indicators, mixing, sections, FTLE), the stability check every 50 steps, and a developed,
+// disordered flow. Measured on the same day, same machine, quiet: the fig09 kneading smoke run
+// took 27.4 ms per step against the bench's 24.6 ms at its dp (docs/performance.md).
+constexpr double kRunOverBenchStepCost = 1.11;
 
-// steps x (fluid and wall particle costs) + setup, in seconds of one core.
+// steps x (fluid and wall particle costs) x run overhead + setup, in seconds of one core.
 double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps);
 
 CostEstimate estimate_cost(const nlohmann::json& resolved_scene);

@@ -95,7 +95,7 @@ std::string dry_run_table(const ExpandedStudy& study, const std::vector<CostEsti
   out << "estimated cost: " << general(total) << " core-s in all, " << general(to_run)
       << " core-s still to run (measured model, docs/performance.md: steps x (fluid x "
       << kCoreSecondsPerFluidParticleStep << " + wall x " << kCoreSecondsPerWallParticleStep
-      << ") s + setup)\n";
+      << ") s x " << kRunOverBenchStepCost << " + setup)\n";
   return out.str();
 }
 
