@@ -35,7 +35,10 @@ const study = {
   name: 'e2e-kneading',
   description: 'a coarse kneading block for the end-to-end test',
   base: { geometry: { element: 'kneading' }, resolution: { dp_mm: 4.0 },
-          time: { end_s: 1.0, output_every_s: 0.1 }, stability: { max_density_deviation: 0.5 } },
+          time: { end_s: 1.0, output_every_s: 0.1 },
+          // dp 4 mm leaves the 1.5 mm clearances unresolved: the study tiers' bounds at such
+          // resolutions (studies/*.json, docs/trends.md), so that the run computes to the end.
+          stability: { max_density_deviation: 0.5, max_wall_penetration_dp: 100 } },
   axes: { 'geometry.stagger_deg': [60] },
 };
 
