@@ -68,6 +68,12 @@ struct Outcome {
   double children_cpu_s = 0;  // the `twinmix run` children (reaped by the local backend)
 };
 
+// User plus system time of a resource usage, s.
+double cpu_seconds(const rusage& u) {
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 // The client process: `clients` threads, each with its own connection, poll `path` every
 // `interval_ms` until standard input closes; then it prints each latency in ms, one per line,
 // and "failed N".
@@ -153,8 +159,7 @@ void stop_clients(ClientProcess& p, Outcome& out) {
   int status = 0;
   rusage u{};
   ::wait4(p.pid, &status, 0, &u);
-  out.clients_cpu_s = double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-                      1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  out.clients_cpu_s = cpu_seconds(u);
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("failed ", 0) == 0) out.failed_requests = std::stoul(line.substr(7));
@@ -169,8 +174,7 @@ void stop_clients(ClientProcess& p, Outcome& out) {
 double cpu_seconds(int who) {
   rusage u{};
   ::getrusage(who, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  return cpu_seconds(u);
 }
 
 json study(const Settings& s) {

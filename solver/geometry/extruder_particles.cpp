@@ -144,8 +144,7 @@ std::vector<WallPoint> impeller_layer(const Impeller& imp, LayerCurves& curves, 
       return imp.profile().contains(rotate(q, -other_phase)) ? 0.0 : depth;
     };
     auto rows = sample_sweep(curves.get(piece.twist_rad_m, depth), sweep, dp, true);
-    tilt_edge_normals(imp, piece, pieces[(k + pieces.size() - 1) % pieces.size()],
-                      pieces[(k + 1) % pieces.size()], step_before(k), step_before(k + 1), rows);
+    tilt_edge_normals(imp, piece, before, after, step_start, step_end, rows);
     candidates.insert(candidates.end(), rows.begin(), rows.end());
   }
   for (std::size_t k = 0; k < pieces.size(); ++k) {

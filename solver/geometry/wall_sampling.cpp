@@ -166,7 +166,8 @@ std::vector<WallPoint> sample_sweep(const ClosedCurve& curve, const Sweep& sweep
       if (!sweep.edge_inset_m || !(end ? at_end : at_start)) return 0.0;
       return sweep.edge_inset_m(rotate(c, sweep.phase0_rad + k * (end ? length : 0.0)), end);
     };
-    const double z_start = sweep.z0_m + inset(false), row_length = length - inset(true) - inset(false);
+    const double inset_start = inset(false), inset_end = inset(true);
+    const double z_start = sweep.z0_m + inset_start, row_length = length - inset_start - inset_end;
     if (row_length < 0) continue;
     const int n = intervals_along(row_length * std::hypot(1.0, k * c.norm()), dp_m);
     const int points = at_start && at_end ? n + 1 : n;
