@@ -172,6 +172,11 @@ std::vector<Parameter> declare() {
              bind(wa, &W::model)),
       integer("wall.layers", 0, 0, 8, "adami: number of dummy layers; 0 = ceil(2h / dp)",
               bind(wa, &W::layers)),
+      boolean("wall.push_out", false,
+              "Not in the paper: each step, a fluid particle more than dp/4 behind a wall "
+              "surface is put back on it and loses its velocity into the wall; for coarse runs "
+              "whose unresolved clearances let fluid into the solids (docs/physics.md)",
+              bind(wa, &W::push_out)),
 
       number("time.end_s", 60, 0, 1e6, "s", "Simulated time", bind(ti, &T::end_s)),
       number("time.output_every_s", 0.5, 1e-6, 1e6, "s",

@@ -65,6 +65,7 @@ struct ResolutionParams {
 struct WallParams {
   std::string model{};  // adami | monaghan
   int layers{};         // adami: number of dummy layers; 0 = ceil(2h/dp)
+  bool push_out{};      // return fluid found behind a wall surface to it (wall_push_out.cpp)
 };
 
 struct TimeParams {

@@ -28,6 +28,7 @@ Constants derive_constants(const scene::Scene& scene, const Setup& setup) {
       setup.body_force_m_s2,
       scene.wall.model == "monaghan" ? WallModel::Monaghan2003 : WallModel::Adami2012,
       scene.physics.density_filter_every_steps,
+      scene.wall.push_out,
       CubicSplineKernel(h),
       EquationOfStateCole{rho0, c},
       ViscosityCleary1998{xi, scene.physics.eta2_over_h2 * h * h},

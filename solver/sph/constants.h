@@ -25,6 +25,7 @@ struct Constants {
   Eigen::Vector3d body_force_m_s2;
   WallModel wall_model;
   int density_filter_every_steps;  // Shepard filter of the density every N steps; 0 = none
+  bool wall_push_out;              // push_fluid_out_of_walls() every step
   CubicSplineKernel kernel;
   EquationOfStateCole eos;
   ViscosityCleary1998 viscosity;

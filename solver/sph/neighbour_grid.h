@@ -57,12 +57,19 @@ class NeighbourGrid {
   template <class F>
   void for_each_neighbour(const Particles& ps, std::size_t i, F&& f) const {
     for_each_fluid_neighbour(ps, i, f);
-    visit(wall_, ps, i, f);
+    visit(wall_, ps, i, f, radius2_);
   }
   // The same, over the fluid neighbours only.
   template <class F>
   void for_each_fluid_neighbour(const Particles& ps, std::size_t i, F&& f) const {
-    visit(fluid_, ps, i, f);
+    visit(fluid_, ps, i, f, radius2_);
+  }
+
+  // The same, over the wall particles within half the radius only (the 3 x 3 x 3 cells around
+  // particle i): a fifth of the stencil, for a wall particle known to be near.
+  template <class F>
+  void for_each_wall_within_half_radius(const Particles& ps, std::size_t i, F&& f) const {
+    visit<1>(wall_, ps, i, f, radius2_ / 4);
   }
 
   // Fills `out` with the neighbours of particle i, in the order for_each_neighbour visits them.
@@ -90,22 +97,23 @@ class NeighbourGrid {
   void sort_into(SortedCells& cells, std::size_t first, std::size_t last, const Particles& ps);
 
   // Calls run(begin, end, rx, ry, rz) for the runs of slots of `cells` in the stencil of
-  // particle i, with (rx, ry, rz) the position of i shifted to the run's periodic image.
-  template <class Run>
+  // particle i (Reach cells either side along each axis), with (rx, ry, rz) the position of i
+  // shifted to the run's periodic image.
+  template <int Reach = kReach, class Run>
   void for_each_run(const SortedCells& cells, const Particles& ps, std::size_t i, Run&& run) const {
     const std::int32_t c = cell_of_[i];
     const std::int32_t cx = c % n_[0], cy = (c / n_[0]) % n_[1], cz = c / (n_[0] * n_[1]);
-    for (int oz = -kReach; oz <= kReach; ++oz) {
+    for (int oz = -Reach; oz <= Reach; ++oz) {
       double shift_z;
       const std::int32_t kz = neighbour_index(2, cz + oz, shift_z);
       if (kz < 0) continue;
-      for (int oy = -kReach; oy <= kReach; ++oy) {
+      for (int oy = -Reach; oy <= Reach; ++oy) {
         double shift_y;
         const std::int32_t ky = neighbour_index(1, cy + oy, shift_y);
         if (ky < 0) continue;
         const std::int32_t row = n_[0] * (ky + n_[1] * kz);
         Segment seg[2];
-        const int segments = row_segments(cx, seg);
+        const int segments = row_segments(cx, Reach, seg);
         for (int s = 0; s < segments; ++s) {
           run(cells.start[row + seg[s].first], cells.start[row + seg[s].last + 1],
               ps.x[i] + seg[s].shift, ps.y[i] + shift_y, ps.z[i] + shift_z);
@@ -114,13 +122,14 @@ class NeighbourGrid {
     }
   }
 
-  template <class F>
-  void visit(const SortedCells& cells, const Particles& ps, std::size_t i, F& f) const {
-    for_each_run(cells, ps, i, [&](std::int32_t begin, std::int32_t end, double rx, double ry, double rz) {
+  template <int Reach = kReach, class F>
+  void visit(const SortedCells& cells, const Particles& ps, std::size_t i, F& f,
+             double within2) const {
+    for_each_run<Reach>(cells, ps, i, [&](std::int32_t begin, std::int32_t end, double rx, double ry, double rz) {
       for (std::int32_t k = begin; k < end; ++k) {
         const double dx = rx - cells.sx[k], dy = ry - cells.sy[k], dz = rz - cells.sz[k];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 < radius2_ && cells.order[k] != i) f(std::size_t(cells.order[k]), dx, dy, dz, r2);
+        if (r2 < within2 && cells.order[k] != i) f(std::size_t(cells.order[k]), dx, dy, dz, r2);
       }
     });
   }
@@ -162,9 +171,9 @@ class NeighbourGrid {
     return k < 0 ? k + n_[axis] : k - n_[axis];
   }
 
-  // The x range cx - kReach .. cx + kReach as at most two contiguous runs of cells.
-  int row_segments(std::int32_t cx, Segment seg[2]) const {
-    std::int32_t lo = cx - kReach, hi = cx + kReach;
+  // The x range cx - reach .. cx + reach as at most two contiguous runs of cells.
+  int row_segments(std::int32_t cx, int reach, Segment seg[2]) const {
+    std::int32_t lo = cx - reach, hi = cx + reach;
     if (!domain_.periodic[0]) {
       seg[0] = {std::max(lo, 0), std::min(hi, n_[0] - 1), 0.0};
       return 1;

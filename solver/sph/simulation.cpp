@@ -23,6 +23,7 @@ Simulation::Simulation(const scene::Scene& scene, Setup setup)
 // (docs/physics.md, "Time integration"):
 //   v_half   = v_n + dt/2 a_n                       kick
 //   x_{n+1}  = x_n + dt v_half                      drift; walls placed at t_{n+1}
+//                                                   (wall.push_out: fluid behind a wall put back)
 //   rho_{n+1} = rho_n + dt D(x_mid, v_half)         continuity (3), midpoint rule
 //   a_{n+1}  = a(x_{n+1}, rho_{n+1}, v*),  v* = v_half + dt/2 a_n
 //   v_{n+1}  = v_half + dt/2 a_{n+1}                kick
@@ -36,6 +37,10 @@ void Simulation::step(double t_stop) {
   time_s_ = time_s_ + dt >= t_stop ? t_stop : time_s_ + dt;
   move_walls(particles_, setup_.bodies, setup_.domain, time_s_);
   find_neighbours();
+  if (constants_.wall_push_out &&
+      push_fluid_out_of_walls(particles_, grid_, setup_.domain, constants_.dp_m) > 0) {
+    grid_.build(particles_, setup_.domain, constants_.kernel.support());  // the moved ones' cells
+  }
   integrate_density(dt);
   if (density_filter_due()) filter_density_shepard(particles_, grid_, constants_, filtered_rho_);
   update_pressure(particles_, constants_);

@@ -47,6 +47,19 @@ void compute_fluid_rates(const Particles& ps, const NeighbourGrid& grid, const C
 void filter_density_shepard(Particles& ps, const NeighbourGrid& grid, const Constants& k,
                             std::vector<double>& scratch);
 
+// Not in the paper (wall.push_out): a fluid particle more than kPushOutBeyond_dp spacings behind
+// a wall surface, the tangent plane of its nearest wall particle w (depth d_w - (x - x_w) . n_w),
+// is moved back onto that plane along n_w, and its velocity into the wall relative to the
+// surface point's, (v - v_s) . n_w < 0, is removed. Returns how many particles were moved.
+// The nearest wall particle is sought within half the interaction radius (h, 1.5 dp): a particle
+// behind the surface and in front of the deepest layer is within 0.9 dp of a layer's particle.
+// A particle beside the step between two kneading discs lies up to 0.13 dp behind the tangent
+// plane of a nearest wall particle on the next disc while in the free space
+// (analysis::kInsideToleranceDp): the quarter spacing leaves it alone.
+constexpr double kPushOutBeyond_dp = 0.25;
+std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourGrid& grid, const Domain& domain,
+                                    double dp_m);
+
 // Time step: eq. (7) with the acceleration criterion k sqrt(h / |a|max).
 double stable_time_step(const Particles& ps, const Constants& k);
 

@@ -29,7 +29,7 @@ namespace {
 using nlohmann::json;
 
 // The coarsest resolution of the study tiers, with the density filter of their reduced tier
-// (docs/physics.md, "The density filter").
+// (docs/physics.md, "The density filter") and the walls' push-out (docs/physics.md, "Walls").
 constexpr double kCoarseDp_mm = 3.0;
 constexpr int kCoarseDensityFilterEverySteps = 20;
 // The invariants are sampled every this many steps and at the end.
@@ -52,6 +52,7 @@ json coarse(json scene, double end_s) {
   scene["physics"]["density_filter_every_steps"] = kCoarseDensityFilterEverySteps;
   scene["time"]["end_s"] = end_s;
   scene["analysis"]["mixing"] = false;
+  scene["wall"]["push_out"] = true;
   return scene;
 }
 

@@ -1,0 +1,34 @@
+#include <limits>
+
+#include "solver/sph/stages.h"
+
+namespace twinmix::sph {
+
+std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourGrid& grid, const Domain& domain,
+                                    double dp_m) {
+  std::size_t moved = 0;
+  if (ps.n_wall() == 0) return moved;
+  const double beyond_m = kPushOutBeyond_dp * dp_m;
+#pragma omp parallel for schedule(static) reduction(+ : moved)
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+    double nearest2 = std::numeric_limits<double>::max(), depth_m = 0;
+    std::size_t w = 0;
+    grid.for_each_wall_within_half_radius(ps, i, [&](std::size_t j, double dx, double dy, double dz, double r2) {
+      if (r2 >= nearest2) return;
+      nearest2 = r2, w = j - ps.n_fluid;
+      depth_m = ps.depth[w] - (dx * ps.nx[w] + dy * ps.ny[w] + dz * ps.nz[w]);
+    });
+    if (depth_m <= beyond_m) continue;  // also when no wall particle is in reach (depth_m = 0)
+    const double nx = ps.nx[w], ny = ps.ny[w], nz = ps.nz[w];
+    ps.x[i] = domain.wrap_position(0, ps.x[i] + depth_m * nx);
+    ps.y[i] = domain.wrap_position(1, ps.y[i] + depth_m * ny);
+    ps.z[i] = domain.wrap_position(2, ps.z[i] + depth_m * nz);
+    const double vn = (ps.vx[i] - ps.svx[w]) * nx + (ps.vy[i] - ps.svy[w]) * ny +
+                      (ps.vz[i] - ps.svz[w]) * nz;
+    if (vn < 0) ps.vx[i] -= vn * nx, ps.vy[i] -= vn * ny, ps.vz[i] -= vn * nz;
+    ++moved;
+  }
+  return moved;
+}
+
+}  // namespace twinmix::sph

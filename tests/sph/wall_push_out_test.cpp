@@ -1,0 +1,83 @@
+// The walls' push-out (wall.push_out, solver/sph/wall_push_out.cpp): fluid found more than a
+// quarter spacing behind a wall surface is put back on it, without its velocity into the wall.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+#include "solver/sph/stages.h"
+
+using namespace twinmix;
+
+namespace {
+
+constexpr double kDp_m = 1e-3, kRho0 = 1000;
+
+// Three Adami layers below the plane y = 0 (normal +y, depths dp/2, 3dp/2, 5dp/2), periodic in x
+// and z, and the given fluid particles (x, y, z, vy) with vx = 0.1 and vz = 0.2 m/s.
+sph::Setup wall_and(const std::vector<std::array<double, 4>>& fluid) {
+  sph::Setup s;
+  const int n = 8;
+  const double L = n * kDp_m, m = kRho0 * kDp_m * kDp_m * kDp_m;
+  s.domain.lo = {0, -10 * kDp_m, 0};
+  s.domain.hi = {L, 10 * kDp_m, L};
+  s.domain.periodic = {true, false, true};
+  for (const auto& f : fluid) s.particles.add_fluid(f[0], f[1], f[2], m, kRho0);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < n; ++i)
+        s.particles.add_wall((i + 0.5) * kDp_m, -(j + 0.5) * kDp_m, (k + 0.5) * kDp_m, 0, 1, 0, m,
+                             kRho0, 0, (j + 0.5) * kDp_m);
+  s.particles.finalise();
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    s.particles.vx[i] = 0.1, s.particles.vy[i] = fluid[i][3], s.particles.vz[i] = 0.2;
+  }
+  return s;
+}
+
+std::size_t push(sph::Setup& s) {
+  sph::NeighbourGrid grid;
+  grid.build(s.particles, s.domain, 3 * kDp_m);
+  return sph::push_fluid_out_of_walls(s.particles, grid, s.domain, kDp_m);
+}
+
+}  // namespace
+
+TEST(WallPushOut, PutsAParticleBehindTheSurfaceBackOnItWithoutItsVelocityIntoTheWall) {
+  // 0.6 dp behind the surface, moving into the wall at 2 m/s.
+  sph::Setup s = wall_and({{3.3e-3, -0.6e-3, 4.1e-3, -2.0}});
+  EXPECT_EQ(push(s), 1u);
+  const sph::Particles& ps = s.particles;
+  EXPECT_NEAR(ps.y[0], 0, 1e-15);
+  EXPECT_DOUBLE_EQ(ps.x[0], 3.3e-3);  // moved along the normal only
+  EXPECT_DOUBLE_EQ(ps.z[0], 4.1e-3);
+  EXPECT_NEAR(ps.vy[0], 0, 1e-15);     // the wall is at rest: no normal velocity left
+  EXPECT_DOUBLE_EQ(ps.vx[0], 0.1);     // the tangential velocity is kept
+  EXPECT_DOUBLE_EQ(ps.vz[0], 0.2);
+}
+
+TEST(WallPushOut, LeavesParticlesInFrontOfTheSurfaceOrWithinAQuarterSpacingBehindIt) {
+  // 0.2 dp behind (inside the tolerance that clears the corners of the walls), on the surface,
+  // and in front of it; each moving into the wall.
+  sph::Setup s = wall_and({{1e-3, -0.2e-3, 1e-3, -1.0}, {4e-3, 0, 4e-3, -1.0},
+                           {6e-3, 1.5e-3, 6e-3, -1.0}});
+  const sph::Particles before = s.particles;
+  EXPECT_EQ(push(s), 0u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.particles.y[i], before.y[i]) << i;
+    EXPECT_EQ(s.particles.vy[i], before.vy[i]) << i;
+  }
+}
+
+TEST(WallPushOut, RemovesOnlyTheVelocityIntoTheWallRelativeToTheSurface) {
+  // The surface moves at +1 m/s (into the fluid): a particle at -2 m/s leaves at +1 m/s, the
+  // wall's; one at -0.5 m/s when the surface moves at -3 m/s (away) keeps its velocity.
+  for (const auto& [surface_vy, vy, expected_vy] :
+       {std::array<double, 3>{1.0, -2.0, 1.0}, std::array<double, 3>{-3.0, -0.5, -0.5}}) {
+    sph::Setup s = wall_and({{2.2e-3, -1.1e-3, 5.3e-3, vy}});
+    for (auto& v : s.particles.svy) v = surface_vy;
+    EXPECT_EQ(push(s), 1u);
+    EXPECT_NEAR(s.particles.y[0], 0, 1e-15);
+    EXPECT_NEAR(s.particles.vy[0], expected_vy, 1e-15) << "surface at " << surface_vy;
+  }
+}
