@@ -51,8 +51,10 @@ void filter_density_shepard(Particles& ps, const NeighbourGrid& grid, const Cons
 // a wall surface, the tangent plane of its nearest wall particle w (depth d_w - (x - x_w) . n_w),
 // is moved back onto that plane along n_w, and its velocity into the wall relative to the
 // surface point's, (v - v_s) . n_w < 0, is removed. Returns how many particles were moved.
-// The nearest wall particle is sought within half the interaction radius (h, 1.5 dp): a particle
-// behind the surface and in front of the deepest layer is within 0.9 dp of a layer's particle.
+// The nearest wall particle is sought within dp, as analysis::WallPenetration does: a particle
+// behind the surface and in front of the deepest layer is within 0.9 dp of a layer's particle,
+// while over a wider reach the tangent plane of a flank particle beside a convex edge (the tip of
+// a helical flight) puts particles of the free space 1-2 dp "behind" it (docs/physics.md).
 // A particle beside the step between two kneading discs lies up to 0.13 dp behind the tangent
 // plane of a nearest wall particle on the next disc while in the free space
 // (analysis::kInsideToleranceDp): the quarter spacing leaves it alone.

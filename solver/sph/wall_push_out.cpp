@@ -8,13 +8,13 @@ std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourGrid& grid, co
                                     double dp_m) {
   std::size_t moved = 0;
   if (ps.n_wall() == 0) return moved;
-  const double beyond_m = kPushOutBeyond_dp * dp_m;
+  const double beyond_m = kPushOutBeyond_dp * dp_m, reach2 = dp_m * dp_m;
 #pragma omp parallel for schedule(static) reduction(+ : moved)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
     double nearest2 = std::numeric_limits<double>::max(), depth_m = 0;
     std::size_t w = 0;
     grid.for_each_wall_within_half_radius(ps, i, [&](std::size_t j, double dx, double dy, double dz, double r2) {
-      if (r2 >= nearest2) return;
+      if (r2 >= nearest2 || r2 >= reach2) return;
       nearest2 = r2, w = j - ps.n_fluid;
       depth_m = ps.depth[w] - (dx * ps.nx[w] + dy * ps.ny[w] + dz * ps.nz[w]);
     });

@@ -9,7 +9,8 @@
 //  - kinetic energy at most (1/2) M V^2: c = 10 V rests on no particle moving faster than V, and
 //    an energy above that bound means the mean square speed has passed V^2.
 // The figures are printed (and recorded as test properties) for docs/reliability.md, "Stiff and
-// extreme cases". Labelled slow (tests/CMakeLists.txt): the sanitizer pass leaves it out.
+// extreme cases". The cases that fail are labelled known_failing, those that pass slow (the
+// sanitizer pass leaves them out; tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

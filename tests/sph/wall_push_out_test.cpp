@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "solver/sph/stages.h"
@@ -79,5 +80,21 @@ TEST(WallPushOut, RemovesOnlyTheVelocityIntoTheWallRelativeToTheSurface) {
     EXPECT_EQ(push(s), 1u);
     EXPECT_NEAR(s.particles.y[0], 0, 1e-15);
     EXPECT_NEAR(s.particles.vy[0], expected_vy, 1e-15) << "surface at " << surface_vy;
+  }
+}
+
+// The nearest wall particle counts only within dp (as in analysis::WallPenetration): beside a
+// convex edge a farther wall particle's tangent plane can put a particle of the free space behind
+// it. Here a lone wall particle 1.19 dp away (within h = 1.5 dp) whose plane the fluid particle is
+// 0.3 dp behind: it is left alone; moved within dp, it is put back.
+TEST(WallPushOut, TrustsOnlyAWallParticleWithinOneSpacing) {
+  for (const auto& [x_dp, expected_moved] :
+       {std::pair<double, std::size_t>{1.15, 0}, std::pair<double, std::size_t>{0.9, 1}}) {
+    sph::Setup s;
+    const double m = kRho0 * kDp_m * kDp_m * kDp_m;
+    s.particles.add_fluid(x_dp * kDp_m, -0.3 * kDp_m, 0, m, kRho0);
+    s.particles.add_wall(0, 0, 0, 0, 1, 0, m, kRho0, 0, 0);
+    s.particles.finalise();
+    EXPECT_EQ(push(s), expected_moved) << "fluid particle at x = " << x_dp << " dp";
   }
 }
