@@ -86,7 +86,12 @@ json run_scene(const scene::Scene& scene, const Options& options) {
     std::optional<Instability> instability;
     while (sim.time() < end_s) {
       const double t_output = std::min(next_output * every_s, end_s);
-      sim.step(t_output);
+      try {
+        sim.step(t_output);
+      } catch (const sph::ParticlesSpreadTooFar& e) {
+        instability = spread_too_far(sim, e.what());
+        break;
+      }
       const bool at_output = sim.time() >= t_output;
       if (at_output || sim.steps() % kStabilityCheckEverySteps == 0) {
         instability = check_stability(sim, scene.stability);

@@ -1,5 +1,6 @@
 #include "solver/run/stability.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -52,6 +53,29 @@ std::optional<Instability> check_stability(const sph::Simulation& sim,
          << " dp behind the wall surface exceeds " << bounds.max_wall_penetration_dp << " dp";
   }
   return Instability{sim.time(), sim.steps(), ps.id[i], ps.x[i], ps.y[i], ps.z[i], what.str()};
+}
+
+Instability spread_too_far(const sph::Simulation& sim, const std::string& why) {
+  const sph::Particles& ps = sim.particles();
+  double centre[3] = {0, 0, 0};
+  const std::vector<double>* coord[3] = {&ps.x, &ps.y, &ps.z};
+  for (int a = 0; a < 3; ++a) {
+    const auto begin = (*coord[a]).begin() + ps.n_fluid, end = (*coord[a]).end();
+    if (begin != end) centre[a] = 0.5 * (*std::min_element(begin, end) + *std::max_element(begin, end));
+  }
+  std::size_t worst = 0;
+  double farthest = -1;
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+    const double dx = ps.x[i] - centre[0], dy = ps.y[i] - centre[1], dz = ps.z[i] - centre[2];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (!std::isfinite(r2)) {
+      worst = i;
+      break;
+    }
+    if (r2 > farthest) farthest = r2, worst = i;
+  }
+  return Instability{sim.time(), sim.steps(), ps.id[worst], ps.x[worst], ps.y[worst], ps.z[worst],
+                     "fluid particle escaped far from the walls: " + why};
 }
 
 }  // namespace twinmix::run

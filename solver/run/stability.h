@@ -29,4 +29,9 @@ struct Instability {
 std::optional<Instability> check_stability(const sph::Simulation& sim,
                                            const scene::StabilityParams& bounds);
 
+// The report for a step that stopped because the particles spread too far for the neighbour grid
+// (sph::ParticlesSpreadTooFar, between two checks): the first non-finite fluid particle, else
+// the one farthest from the centre of the walls' box; `why` is the grid's message.
+Instability spread_too_far(const sph::Simulation& sim, const std::string& why);
+
 }  // namespace twinmix::run

@@ -33,14 +33,18 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
     const double cells = std::floor((hi - lo) / cell_size_[a]) + 1;
     constexpr double kMaxCellsPerAxis = 1 << 20;
     if (!(cells <= kMaxCellsPerAxis)) {
-      throw std::invalid_argument(std::string("particles spread too far along ") + kAxis[a] +
+      throw ParticlesSpreadTooFar(std::string("particles spread too far along ") + kAxis[a] +
                                   " for the neighbour grid (non-finite or escaped positions)");
     }
     n_[a] = static_cast<std::int32_t>(cells);
   }
   const std::int64_t ncell = std::int64_t(n_[0]) * n_[1] * n_[2];
-  constexpr std::int64_t kMaxCells = std::int64_t(1) << 31;
-  if (ncell >= kMaxCells) throw std::invalid_argument("neighbour grid too large");
+  const std::int64_t cap = std::max(kMinCellCap, kMaxCellsPerParticle * std::int64_t(n));
+  if (ncell > cap) {
+    throw ParticlesSpreadTooFar("particles spread too far for the neighbour grid: " +
+                                std::to_string(ncell) + " cells for " + std::to_string(n) +
+                                " particles (escaped positions)");
+  }
 
   n_cells_ = ncell;
   cell_of_.resize(n);

@@ -13,12 +13,19 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "solver/sph/domain.h"
 #include "solver/sph/particles.h"
 
 namespace twinmix::sph {
+
+// Thrown by NeighbourGrid::build when the particles have spread too far for a grid of bounded
+// size: a particle has escaped (or is not finite). A run reports it as unstable.
+struct ParticlesSpreadTooFar : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // The neighbours of one particle, split into fluid and wall particles, in structure-of-arrays form
 // so that the pair terms run as tight loops. One list per thread, reused from particle to particle;
@@ -46,8 +53,13 @@ struct NeighbourList {
 class NeighbourGrid {
  public:
   static constexpr int kReach = 2;  // cells per radius: the stencil spans -2..2 cells per axis
+  static constexpr std::int64_t kMaxCellsPerParticle = 64;
+  static constexpr std::int64_t kMinCellCap = std::int64_t(1) << 24;  // 3 x 64 MiB of cell starts
 
-  // Sorts all particles into cells. Throws std::invalid_argument if a periodic axis holds fewer
+  // Sorts all particles into cells. Throws ParticlesSpreadTooFar when the cells would number more
+  // than kMaxCellsPerParticle per particle (and more than kMinCellCap), which only escaped
+  // particles do: a scene's grid has fewer cells than particles (the box of the walls, cells of
+  // h). Throws std::invalid_argument if a periodic axis holds fewer
   // than 2 kReach + 1 cells (the stencil would then visit an image twice).
   void build(const Particles& particles, const Domain& domain, double radius);
 

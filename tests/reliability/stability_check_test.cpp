@@ -127,5 +127,26 @@ TEST_F(StabilityCheck, TheLowestIndexOfSeveralIsReported) {
   EXPECT_EQ(bad->particle, sim_.particles().id[n / 2]);
 }
 
+// A particle flung far between two checks: the next step stops in the neighbour grid, before
+// allocating cells for the whole box it spans (sph::ParticlesSpreadTooFar), and the report names
+// that particle (run_scene records it as unstable). 100 m above the channel (periodic in x and
+// z) at dp 0.1 mm would be about 7e5 cells along y, 7e7 in all.
+TEST_F(StabilityCheck, AParticleFlungFarStopsTheStepAndIsReported) {
+  const std::size_t i = middle_particle(sim_.particles(), height());
+  sph::Particles state = rest_;
+  state.y[i] = 100;
+  sim_.restore(state, 0.25, 7, sim_.last_dt());
+  try {
+    sim_.step(1.0);
+    FAIL() << "the step went on with a particle 100 m away";
+  } catch (const sph::ParticlesSpreadTooFar& e) {
+    const Instability bad = spread_too_far(sim_, e.what());
+    EXPECT_EQ(bad.particle, rest_.id[i]);
+    EXPECT_GT(bad.y_m, 99.0);
+    EXPECT_NE(bad.what.find("escaped far from the walls"), std::string::npos) << bad.what;
+    EXPECT_NE(bad.what.find("cells for"), std::string::npos) << bad.what;
+  }
+}
+
 }  // namespace
 }  // namespace twinmix::run
