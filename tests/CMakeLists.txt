@@ -66,18 +66,10 @@ endforeach()
 # Bad input and faults through the real program and the real store (docs/reliability.md).
 twinmix_test_binary(reliability twinmix_orchestrator)
 
-# The stiff and extreme cases of the extruder through the real solver (a minute or two of one
-# core). All but the short lead fail today (the 1.5 mm clearances are half a spacing at the coarse
-# dp they can afford; docs/reliability.md, "Stiff and extreme cases"): labelled known_failing,
-# which the test command leaves out (both passes) and names in its summary, until the solver
-# meets the promises they assert. The cases that pass are listed here and labelled slow (the
-# sanitizer pass leaves them out). One label per call: gtest_discover_tests flattens a list of
-# labels into property names.
-set(extreme_cases_passing "ExtremeCases.VeryShortLead")
+# The stiff and extreme cases of the extruder through the real solver (about a minute of one core
+# each; docs/reliability.md, "Stiff and extreme cases"), labelled slow: the sanitizer pass leaves
+# them out.
 add_executable(extreme_cases_tests reliability/extreme_cases_test.cpp)
 target_link_libraries(extreme_cases_tests PRIVATE twinmix_run GTest::gtest_main)
-gtest_discover_tests(extreme_cases_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${extreme_cases_passing}"
+gtest_discover_tests(extreme_cases_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS slow TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
-gtest_discover_tests(extreme_cases_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${extreme_cases_passing}"
-                     PROPERTIES LABELS known_failing TIMEOUT 900
-                     ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "solver/sph/wall_depth.h"
 
 namespace twinmix::analysis {
 
@@ -36,16 +37,10 @@ WallPenetration::WallPenetration(const sph::Particles& ps, const sph::Domain& do
 }
 
 double WallPenetration::depth_behind_surface_m(std::size_t i) const {
-  double nearest2 = std::numeric_limits<double>::max();
-  double depth = -std::numeric_limits<double>::infinity();
-  if (ps_.n_wall() == 0) return depth;
-  grid_.for_each_neighbour(ps_, i, [&](std::size_t j, double dx, double dy, double dz, double r2) {
-    if (ps_.is_fluid(j) || r2 >= nearest2) return;
-    const std::size_t w = j - ps_.n_fluid;
-    nearest2 = r2;
-    depth = ps_.depth[w] - (dx * ps_.nx[w] + dy * ps_.ny[w] + dz * ps_.nz[w]);
-  });
-  return depth;
+  if (ps_.n_wall() == 0) return -std::numeric_limits<double>::infinity();
+  return sph::depth_behind_walls(ps_, dp_m_, [&](auto&& f) {
+           grid_.for_each_neighbour(ps_, i, f);
+         }).depth_m;
 }
 
 bool WallPenetration::escaped(std::size_t i) const {

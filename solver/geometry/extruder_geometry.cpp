@@ -33,8 +33,14 @@ double ExtruderGeometry::body_signed_distance(int body, const Eigen::Vector3d& p
 
 double ExtruderGeometry::signed_distance(const Eigen::Vector3d& p, double t_s, double cap_m) const {
   double d = barrel_.signed_distance(Vec2(p.x(), p.y()));
-  for (const Impeller& imp : impellers_)
-    d = std::min(d, imp.signed_distance(p, t_s, std::min(cap_m, std::max(d, 0.0))));
+  for (const Impeller& imp : impellers_) {
+    // Outside, an impeller matters only nearer than the walls found so far, which caps its
+    // search; inside, that cap would leave the depth a bound (Impeller::signed_distance), so it is
+    // measured again under the caller's cap.
+    double di = imp.signed_distance(p, t_s, std::min(cap_m, std::max(d, 0.0)));
+    if (di < 0) di = imp.signed_distance(p, t_s, cap_m);
+    d = std::min(d, di);
+  }
   return d;
 }
 

@@ -41,7 +41,8 @@ class ExtruderGeometry {
   // exact below cap_m, as Impeller::signed_distance.
   double body_signed_distance(int body, const Eigen::Vector3d& p, double t_s,
                               double cap_m = std::numeric_limits<double>::infinity()) const;
-  // The nearest wall of any body: positive in the free space, negative inside a solid.
+  // The nearest wall of any body: positive in the free space, negative inside a solid; exact
+  // below cap_m.
   double signed_distance(const Eigen::Vector3d& p, double t_s,
                          double cap_m = std::numeric_limits<double>::infinity()) const;
   // The same in the plane z alone, as used for cross-sections.

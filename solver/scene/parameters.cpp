@@ -136,7 +136,9 @@ std::vector<Parameter> declare() {
              bind(fl, &F::fill_fraction)),
       number("fluid.max_speed_m_s", 0, 0, 1e4, "m/s",
              "Characteristic speed V of eq. (5); 0 = derived (omega R_t when full, the 0.5 m/s "
-             "gravity-wave speed when partial, the analytic peak for validation flows)",
+             "gravity-wave speed when partial, the analytic peak for validation flows); the fluid "
+             "itself reaches 2.5 omega R_t in kneading blocks at dp 3 mm, so 1 % density needs "
+             "about 3 omega R_t (docs/reliability.md)",
              bind(fl, &F::max_speed_m_s)),
       number("fluid.sound_speed_m_s", 0, 0, 1e5, "m/s", "Speed of sound c; 0 = 10 V (eq. 5)",
              bind(fl, &F::sound_speed_m_s)),

@@ -9,16 +9,23 @@ void filter_density_shepard(Particles& ps, const NeighbourGrid& grid, const Cons
   scratch.resize(ps.n_fluid);
   const bool adami = k.wall_model == WallModel::Adami2012;
   const double w0 = k.kernel.value(0);
+  // Each neighbour's density referred to a's height in the hydrostatic field of the body force f:
+  // rho_b + rho0 f . (x_a - x_b) / c^2 (the equation of state linearised at rho0).
+  const Eigen::Vector3d hydrostatic =
+      k.body_force_m_s2.isZero() ? Eigen::Vector3d::Zero()
+                                 : Eigen::Vector3d(k.rho0_kg_m3 * k.body_force_m_s2 / (k.c_m_s * k.c_m_s));
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < ps.n_fluid; ++a) {
     double num = ps.mass[a] * w0, den = ps.mass[a] / ps.rho[a] * w0;
-    grid.for_each_neighbour(ps, a, [&](std::size_t b, double, double, double, double r2) {
+    grid.for_each_neighbour(ps, a, [&](std::size_t b, double dx, double dy, double dz, double r2) {
       const double w = k.kernel.value(std::sqrt(r2));
+      const double to_a = hydrostatic.x() * dx + hydrostatic.y() * dy + hydrostatic.z() * dz;
       if (b < ps.n_fluid) {
-        num += ps.mass[b] * w, den += ps.mass[b] / ps.rho[b] * w;
+        const double vol = ps.mass[b] / ps.rho[b];
+        num += ps.mass[b] * w + vol * to_a * w, den += vol * w;
       } else if (adami) {
         const double vol = ps.mass[b] / k.rho0_kg_m3;
-        num += vol * ps.rho[b] * w, den += vol * w;
+        num += vol * ps.rho[b] * w + vol * to_a * w, den += vol * w;
       }
     });
     scratch[a] = num / den;

@@ -1,6 +1,5 @@
-#include <limits>
-
 #include "solver/sph/stages.h"
+#include "solver/sph/wall_depth.h"
 
 namespace twinmix::sph {
 
@@ -8,17 +7,15 @@ std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourGrid& grid, co
                                     double dp_m) {
   std::size_t moved = 0;
   if (ps.n_wall() == 0) return moved;
-  const double beyond_m = kPushOutBeyond_dp * dp_m, reach2 = dp_m * dp_m;
+  const double beyond_m = kPushOutBeyond_dp * dp_m;
 #pragma omp parallel for schedule(static) reduction(+ : moved)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-    double nearest2 = std::numeric_limits<double>::max(), depth_m = 0;
-    std::size_t w = 0;
-    grid.for_each_wall_within_half_radius(ps, i, [&](std::size_t j, double dx, double dy, double dz, double r2) {
-      if (r2 >= nearest2 || r2 >= reach2) return;
-      nearest2 = r2, w = j - ps.n_fluid;
-      depth_m = ps.depth[w] - (dx * ps.nx[w] + dy * ps.ny[w] + dz * ps.nz[w]);
+    const WallDepth behind = depth_behind_walls(ps, dp_m, [&](auto&& f) {
+      grid.for_each_wall_within_half_radius(ps, i, f);
     });
-    if (depth_m <= beyond_m) continue;  // also when no wall particle is in reach (depth_m = 0)
+    const double depth_m = behind.depth_m;
+    const std::size_t w = behind.wall;
+    if (!(depth_m > beyond_m)) continue;  // also when no wall particle is in reach (-inf)
     const double nx = ps.nx[w], ny = ps.ny[w], nz = ps.nz[w];
     ps.x[i] = domain.wrap_position(0, ps.x[i] + depth_m * nx);
     ps.y[i] = domain.wrap_position(1, ps.y[i] + depth_m * ny);

@@ -172,5 +172,30 @@ TEST(ExtruderSignedDistance, IsTheNearestWallOfAnyBody) {
   }
 }
 
+// Inside one impeller and no nearer to its own surface than to the other's (the intermeshing
+// region; the two impellers' discs share their face planes, so a point beside a face is often as
+// far from both): the depth is the exact one, not a bound cut short by the other impeller's
+// distance (which once gave 0.77 dp for a point 0.13 dp inside the rim of a disc's face).
+TEST(ExtruderSignedDistance, IsExactInsideAnImpellerBesideTheOther) {
+  const ExtruderGeometry g(paper("kneading", 1.5));
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> ux(-4 * kMm, 4 * kMm), uy(-12 * kMm, 12 * kMm),
+      uz(0, g.length_m()), ut(0, 3);
+  int inside_beside_the_other = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const Eigen::Vector3d p(ux(rng), uy(rng), uz(rng));
+    const double t = ut(rng);
+    double expected = 1e300, second = 1e300;
+    for (int b = 0; b < kBodyCount; ++b) {
+      const double d = g.body_signed_distance(b, p, t);
+      if (d < expected) second = expected, expected = d;
+      else second = std::min(second, d);
+    }
+    inside_beside_the_other += expected < 0 && second <= -expected + 1e-12;
+    EXPECT_NEAR(g.signed_distance(p, t), expected, 1e-12) << p.transpose() << " t " << t;
+  }
+  EXPECT_GT(inside_beside_the_other, 10);  // the case is sampled, not missed
+}
+
 }  // namespace
 }  // namespace twinmix::geometry

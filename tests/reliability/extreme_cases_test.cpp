@@ -2,15 +2,20 @@
 // simulated time. Every case asserts what the scene itself promises, computed from the scene and
 // not tuned to the result:
 //  - no NaN or Inf in any fluid particle;
-//  - max |rho / rho0 - 1| below the density variation the sound speed promises, (V / c)^2: 1 %
-//    with c = 10 V (eq. 5; for a partial fill V >= sqrt(2 g H), so the hydrostatic and the dynamic
-//    pressure together stay within it, docs/physics.md);
-//  - no fluid particle inside a solid or escaped from the walls (analysis::count_fluid_in_solids);
-//  - kinetic energy at most (1/2) M V^2: c = 10 V rests on no particle moving faster than V, and
-//    an energy above that bound means the mean square speed has passed V^2.
+//  - no fluid particle faster than V, the premise of c = 10 V (eq. 5), and
+//  - max |rho / rho0 - 1| below the density variation that c then promises, (V / c)^2: 1 %
+//    (for a partial fill V >= sqrt(2 g H), so the hydrostatic and the dynamic pressure together
+//    stay within it, docs/physics.md);
+//  - no fluid particle inside a solid, by the exact geometry (solver/geometry: more than 0.75 dp
+//    behind a wall surface, the run's own inside test, analysis::kInsideToleranceDp, measured
+//    exactly instead of from the wall particles' tangent planes), and none escaped from the walls;
+//  - kinetic energy at most (1/2) M V^2.
+// V: the paper takes the tip speed omega R_t for the full fills; the fluid runs up to 2.5 times
+// faster than that in these scenes (squeezed between the discs and out of the clearances,
+// measured, docs/reliability.md), so the cases set V = 3 omega R_t where that exceeds the derived
+// V, and assert that no particle passes it.
 // The figures are printed (and recorded as test properties) for docs/reliability.md, "Stiff and
-// extreme cases". The cases that fail are labelled known_failing, those that pass slow (the
-// sanitizer pass leaves them out; tests/CMakeLists.txt).
+// extreme cases".
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -21,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/analysis/error_indicators.h"
+#include "solver/geometry/extruder_geometry.h"
 #include "solver/run/run.h"
 #include "solver/sph/simulation.h"
 
@@ -29,10 +35,15 @@ namespace {
 
 using nlohmann::json;
 
-// The coarsest resolution of the study tiers, with the density filter of their reduced tier
-// (docs/physics.md, "The density filter") and the walls' push-out (docs/physics.md, "Walls").
+// The coarsest resolution of the study tiers, with the density filter every step (docs/physics.md,
+// "The density filter") and the walls' push-out (docs/physics.md, "Walls").
 constexpr double kCoarseDp_mm = 3.0;
-constexpr int kCoarseDensityFilterEverySteps = 20;
+constexpr int kCoarseDensityFilterEverySteps = 1;
+// V / (omega R_t): the measured peak of 2.5 (docs/reliability.md), rounded up.
+constexpr double kPeakOverTipSpeed = 3.0;
+// Inside a solid: more than this far behind the exact surface, as the run's indicator counts it
+// from the wall particles (the first dummy layer's half spacing plus kInsideToleranceDp).
+constexpr double kInsideBeyond_dp = 0.5 + analysis::kInsideToleranceDp;
 // The invariants are sampled every this many steps and at the end.
 constexpr std::size_t kSampleEverySteps = 10;
 
@@ -42,8 +53,11 @@ struct Figures {
   double promised_density_deviation = 0;
   double max_density_deviation = 0;
   double max_ke_over_bound = 0;  // KE / ((1/2) M V^2)
+  double max_speed_over_V = 0;   // fastest fluid particle / V
   std::size_t non_finite = 0, max_inside = 0, max_escaped = 0;
-  double max_depth_dp = 0;  // deepest fluid particle behind a wall surface, in dp
+  double max_depth_dp = 0;          // deepest fluid particle behind the exact wall surface, in dp
+  std::size_t max_indicator_inside = 0;  // the run's own count, from the wall particles
+  double max_indicator_depth_dp = 0;
   double cpu_s = 0;
   std::vector<std::string> warnings;
 };
@@ -57,10 +71,21 @@ json coarse(json scene, double end_s) {
   return scene;
 }
 
-Figures run_case(const std::string& name, const json& user) {
+scene::Scene validated(const json& user) {
   const scene::Resolution r = run::validate_scene(user);
   if (!r.ok()) throw std::invalid_argument(scene::format_errors(r.errors));
-  const scene::Scene& sc = r.scene;
+  return r.scene;
+}
+
+Figures run_case(const std::string& name, json user) {
+  {
+    const scene::Scene first = validated(user);
+    const geometry::ExtruderGeometry g(first);
+    const double peak = kPeakOverTipSpeed * std::abs(g.omega_rad_s()) * g.profile().tip_radius_m();
+    if (peak > run::build_setup(first).max_speed_m_s) user["fluid"]["max_speed_m_s"] = peak;
+  }
+  const scene::Scene sc = validated(user);
+  const geometry::ExtruderGeometry geometry(sc);
   const std::clock_t cpu_start = std::clock();
   sph::Setup setup = run::build_setup(sc);
   Figures f;
@@ -79,15 +104,24 @@ Figures run_case(const std::string& name, const json& user) {
         std::max(f.max_density_deviation, analysis::max_density_deviation(ps, rho0));
     double ke = 0;
     for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-      ke += 0.5 * ps.mass[i] * (ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i]);
+      const double v2 = ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i];
+      ke += 0.5 * ps.mass[i] * v2;
+      f.max_speed_over_V = std::max(f.max_speed_over_V, std::sqrt(v2) / f.V_m_s);
     }
     f.max_ke_over_bound = std::max(f.max_ke_over_bound, ke / ke_bound);
     const analysis::SolidPenetration p = analysis::count_fluid_in_solids(ps, sim.domain(), dp);
     const analysis::WallPenetration walls(ps, sim.domain(), dp);
+    std::size_t inside = 0;
     for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-      f.max_depth_dp = std::max(f.max_depth_dp, walls.depth_behind_surface_m(i) / dp);
+      const double depth_dp =
+          -geometry.signed_distance({ps.x[i], ps.y[i], ps.z[i]}, sim.time(), 2 * dp) / dp;
+      inside += depth_dp > kInsideBeyond_dp;
+      f.max_depth_dp = std::max(f.max_depth_dp, depth_dp);
+      f.max_indicator_depth_dp =
+          std::max(f.max_indicator_depth_dp, walls.depth_behind_surface_m(i) / dp);
     }
-    f.max_inside = std::max(f.max_inside, p.inside);
+    f.max_inside = std::max(f.max_inside, inside);
+    f.max_indicator_inside = std::max(f.max_indicator_inside, p.inside);
     f.max_escaped = std::max(f.max_escaped, p.escaped);
   };
   sample();
@@ -101,11 +135,14 @@ Figures run_case(const std::string& name, const json& user) {
             << f.fluid << " fluid + " << f.wall << " wall, c = " << f.c_m_s
             << " m/s, V = " << f.V_m_s << " m/s, max density deviation "
             << f.max_density_deviation << " (promised " << f.promised_density_deviation
-            << "), max KE / (M V^2 / 2) " << f.max_ke_over_bound << ", max inside "
-            << f.max_inside << " (deepest " << f.max_depth_dp << " dp), max escaped " << f.max_escaped << ", non-finite "
+            << "), fastest / V " << f.max_speed_over_V << ", max KE / (M V^2 / 2) " << f.max_ke_over_bound << ", max inside "
+            << f.max_inside << " (deepest " << f.max_depth_dp << " dp; the run's indicator "
+            << f.max_indicator_inside << ", " << f.max_indicator_depth_dp << " dp), max escaped "
+            << f.max_escaped << ", non-finite "
             << f.non_finite << ", CPU " << f.cpu_s << " s" << std::endl;
   ::testing::Test::RecordProperty("max_density_deviation", std::to_string(f.max_density_deviation));
   ::testing::Test::RecordProperty("max_ke_over_bound", std::to_string(f.max_ke_over_bound));
+  ::testing::Test::RecordProperty("max_speed_over_V", std::to_string(f.max_speed_over_V));
   ::testing::Test::RecordProperty("max_inside", std::to_string(f.max_inside));
   ::testing::Test::RecordProperty("max_depth_dp", std::to_string(f.max_depth_dp));
   ::testing::Test::RecordProperty("cpu_s", std::to_string(f.cpu_s));
@@ -114,6 +151,7 @@ Figures run_case(const std::string& name, const json& user) {
 
 void expect_within_promises(const Figures& f) {
   EXPECT_EQ(f.non_finite, 0u);
+  EXPECT_LT(f.max_speed_over_V, 1.0);
   EXPECT_LT(f.max_density_deviation, f.promised_density_deviation);
   EXPECT_EQ(f.max_inside, 0u);
   EXPECT_EQ(f.max_escaped, 0u);

@@ -96,6 +96,41 @@ TEST(DensityFilterShepard, TakesTheDummyWallParticlesWithTheirDensity) {
   }
 }
 
+// Under gravity the filter keeps a hydrostatic pool as it is: fluid and dummy particles with the
+// linearised hydrostatic density rho0 (1 + g (H - y) / c^2) stay at it (each neighbour is
+// referred to the particle's height first). Without that reference the same pool is not kept: the
+// particles near its free surface and its bottom are pulled toward their neighbours' mean, the
+// ratchet that drove a 10 % fill's density up by 3.4 % in 1 s when filtered every step.
+TEST(DensityFilterShepard, KeepsAHydrostaticPoolAsItIs) {
+  constexpr double kG = 9.81, kSpeed = 0.5, kC = 10 * kSpeed;
+  const int layers = 6;
+  const double top = layers * kDp_m;
+  auto pool = [&](bool gravity) {
+    sph::Setup s = slab(10, layers, kRho0, 3, kRho0);
+    for (std::size_t a = 0; a < s.particles.size(); ++a) {
+      s.particles.rho[a] = kRho0 * (1 + kG * (top - s.particles.y[a]) / (kC * kC));
+    }
+    s.max_speed_m_s = kSpeed;
+    if (gravity) s.body_force_m_s2 = Eigen::Vector3d(0, -kG, 0);
+    return s;
+  };
+  const scene::Scene sc = scene_with_filter(20);
+  const sph::Setup before = pool(true);
+  const sph::Particles kept = filtered(sc, pool(true));
+  const sph::Particles unreferenced = filtered(sc, pool(false));
+  double worst_kept = 0, worst_unreferenced = 0;
+  for (std::size_t a = 0; a < kept.n_fluid; ++a) {
+    worst_kept = std::max(worst_kept, std::abs(kept.rho[a] - before.particles.rho[a]));
+    worst_unreferenced =
+        std::max(worst_unreferenced, std::abs(unreferenced.rho[a] - before.particles.rho[a]));
+  }
+  EXPECT_LT(worst_kept, 1e-9);
+  // The pool's hydrostatic span is rho0 g H / c^2 = 0.235 kg/m^3 (H = 6 dp); the unreferenced
+  // filter raises the particles below the free surface by several per cent of it (0.020 kg/m^3
+  // measured), in one application.
+  EXPECT_GT(worst_unreferenced, 0.01);
+}
+
 // Noise at the particle scale is averaged out: the kernel spans about 30 neighbours, so the
 // standard deviation of independent noise falls by several times; at least 2 is asserted.
 TEST(DensityFilterShepard, SmoothsParticleScaleNoise) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -16,13 +17,23 @@ constexpr double kDp_m = 1e-3, kRho0 = 1000;
 
 // Three Adami layers below the plane y = 0 (normal +y, depths dp/2, 3dp/2, 5dp/2), periodic in x
 // and z, and the given fluid particles (x, y, z, vy) with vx = 0.1 and vz = 0.2 m/s.
-sph::Setup wall_and(const std::vector<std::array<double, 4>>& fluid) {
+constexpr int kCells = 8;  // the box's width in x and z, in spacings
+constexpr double kMass = kRho0 * kDp_m * kDp_m * kDp_m;
+
+// An empty box, periodic in x and z, +-10 dp in y.
+sph::Setup periodic_box() {
   sph::Setup s;
-  const int n = 8;
-  const double L = n * kDp_m, m = kRho0 * kDp_m * kDp_m * kDp_m;
+  const double L = kCells * kDp_m;
   s.domain.lo = {0, -10 * kDp_m, 0};
   s.domain.hi = {L, 10 * kDp_m, L};
   s.domain.periodic = {true, false, true};
+  return s;
+}
+
+sph::Setup wall_and(const std::vector<std::array<double, 4>>& fluid) {
+  sph::Setup s = periodic_box();
+  const int n = kCells;
+  const double m = kMass;
   for (const auto& f : fluid) s.particles.add_fluid(f[0], f[1], f[2], m, kRho0);
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < 3; ++j)
@@ -97,4 +108,32 @@ TEST(WallPushOut, TrustsOnlyAWallParticleWithinOneSpacing) {
     s.particles.finalise();
     EXPECT_EQ(push(s), expected_moved) << "fluid particle at x = " << x_dp << " dp";
   }
+}
+
+// A plate one spacing thick (the tip of a flight at dp = 3 mm): the first layers of its two faces,
+// half a spacing below each, lie together. A particle lying on the top face right above a
+// bottom-face particle has that particle nearest, whose plane puts it a whole spacing "behind" the
+// bottom face; the top face's opposed plane says it is on the surface, and it is left alone
+// (sph::depth_behind_walls). A particle inside the plate, half a spacing from both faces, is
+// still put back, onto the plane of the face it is found behind.
+TEST(WallPushOut, LeavesAParticleOnEitherFaceOfAPlateThinnerThanTwoSpacings) {
+  sph::Setup s = periodic_box();
+  const int n = kCells;
+  const double m = kMass;
+  s.particles.add_fluid(4.0e-3, 0.0, 4.5e-3, m, kRho0);      // on the top face, above a bottom one
+  s.particles.add_fluid(4.0e-3, -1.0e-3, 4.5e-3, m, kRho0);  // on the bottom face
+  s.particles.add_fluid(4.3e-3, -0.5e-3, 6.5e-3, m, kRho0);  // inside, between the faces
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < n; ++i) {
+      s.particles.add_wall((i + 0.5) * kDp_m, -0.5 * kDp_m, (k + 0.5) * kDp_m, 0, 1, 0, m, kRho0, 0,
+                           0.5 * kDp_m);  // top face y = 0, normal +y
+      s.particles.add_wall(i * kDp_m, -0.5 * kDp_m, (k + 0.5) * kDp_m, 0, -1, 0, m, kRho0, 0,
+                           0.5 * kDp_m);  // bottom face y = -dp, normal -y
+    }
+  s.particles.finalise();
+  EXPECT_EQ(push(s), 1u);
+  const sph::Particles& ps = s.particles;
+  EXPECT_DOUBLE_EQ(ps.y[0], 0.0);
+  EXPECT_DOUBLE_EQ(ps.y[1], -1.0e-3);
+  EXPECT_TRUE(std::abs(ps.y[2]) < 1e-12 || std::abs(ps.y[2] + 1.0e-3) < 1e-12) << ps.y[2];
 }
