@@ -109,20 +109,23 @@ Figures run_case(const std::string& name, json user) {
       f.max_speed_over_V = std::max(f.max_speed_over_V, std::sqrt(v2) / f.V_m_s);
     }
     f.max_ke_over_bound = std::max(f.max_ke_over_bound, ke / ke_bound);
-    const analysis::SolidPenetration p = analysis::count_fluid_in_solids(ps, sim.domain(), dp);
+    // One wall search serves the run's indicator (inside, escaped, depth); the exact geometry
+    // decides inside.
     const analysis::WallPenetration walls(ps, sim.domain(), dp);
-    std::size_t inside = 0;
+    std::size_t inside = 0, indicator_inside = 0, escaped = 0;
     for (std::size_t i = 0; i < ps.n_fluid; ++i) {
       const double depth_dp =
           -geometry.signed_distance({ps.x[i], ps.y[i], ps.z[i]}, sim.time(), 2 * dp) / dp;
       inside += depth_dp > kInsideBeyond_dp;
       f.max_depth_dp = std::max(f.max_depth_dp, depth_dp);
-      f.max_indicator_depth_dp =
-          std::max(f.max_indicator_depth_dp, walls.depth_behind_surface_m(i) / dp);
+      const double indicator_depth_m = walls.depth_behind_surface_m(i);
+      indicator_inside += walls.inside(indicator_depth_m);
+      escaped += walls.escaped(i);
+      f.max_indicator_depth_dp = std::max(f.max_indicator_depth_dp, indicator_depth_m / dp);
     }
     f.max_inside = std::max(f.max_inside, inside);
-    f.max_indicator_inside = std::max(f.max_indicator_inside, p.inside);
-    f.max_escaped = std::max(f.max_escaped, p.escaped);
+    f.max_indicator_inside = std::max(f.max_indicator_inside, indicator_inside);
+    f.max_escaped = std::max(f.max_escaped, escaped);
   };
   sample();
   while (sim.time() < sc.time.end_s && f.non_finite == 0) {
