@@ -36,14 +36,18 @@ void print_table(const nlohmann::json& report, const nlohmann::json& convergence
     std::cout << "\n";
   }
   if (!convergence["rows"].empty()) {
-    std::cout << "\nconvergence (max |<M>(t) - <M>_finest(t)|, finest dp "
-              << convergence["reference_dp_mm"].dump() << " mm):\n"
-              << "| dp mm | status | particles | wall s | V1 | V2 |\n|---|---|---|---|---|---|\n";
+    std::cout << "\nconvergence (largest difference from the finest dp, "
+              << convergence["reference_dp_mm"].dump()
+              << " mm, of <M>(t) and of its gain <M>(t) - <M>(0)):\n"
+              << "| dp mm | status | particles | wall s | V1 | V2 | V1 gain | V2 gain |\n"
+              << "|---|---|---|---|---|---|---|---|\n";
     for (const auto& row : convergence["rows"]) {
-      std::cout << "| " << row["dp_mm"].dump() << " | " << row["status"].get<std::string>()
-                << " | " << row["particles"].dump() << " | " << row["wall_seconds"].dump()
-                << " | " << row["max_abs_diff_one"].dump() << " | "
-                << row["max_abs_diff_two"].dump() << " |\n";
+      std::cout << "| " << row["dp_mm"].dump() << " | " << row["status"].get<std::string>();
+      for (const char* key : {"particles", "wall_seconds", "max_abs_diff_one", "max_abs_diff_two",
+                              "max_abs_gain_diff_one", "max_abs_gain_diff_two"}) {
+        std::cout << " | " << row[key].dump();
+      }
+      std::cout << " |\n";
     }
   }
 }

@@ -20,8 +20,8 @@ nlohmann::json trends_for_study(const Store& store, const StudyRecord& study) {
   }
   json out = {{"study_id", study.study_id}, {"tier", study.tier}, {"claims", claims},
               {"counts", counts}};
-  const json convergence = evaluate_convergence(store, study.tier);
-  if (convergence.value("study_id", "") == study.study_id) out["convergence"] = convergence;
+  const json convergence = convergence_of_study(store, study);
+  if (!convergence["rows"].empty()) out["convergence"] = convergence;
   return out;
 }
 

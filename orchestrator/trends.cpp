@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <set>
 
 #include "orchestrator/trends_claims.h"
 #include "orchestrator/trends_data.h"
@@ -46,21 +48,48 @@ json evaluate_trends(const Store& store, const std::string& tier) {
   return {{"tier", tier}, {"claims", rows}, {"counts", counts}, {"study_wall_seconds", timing}};
 }
 
-json evaluate_convergence(const Store& store, const std::string& tier) {
-  const trends::StudyData study = trends::load_study(store, "convergence", tier);
-  json out = {{"tier", tier}, {"study", "convergence"}, {"study_id", study.study_id},
+namespace {
+
+std::optional<double> dp_mm_of(const trends::RunData& run) {
+  const json dp = trends::scene_value(run.scene, "resolution.dp_mm");
+  return dp.is_number() ? std::optional<double>(dp.get<double>()) : std::nullopt;
+}
+
+struct Difference {
+  std::optional<double> largest;
+  std::size_t samples = 0;
+};
+
+// The largest |a(t) - b(t)| over a's samples, b interpolated; with `from_start`, each curve's
+// <M>(0) is subtracted first (the difference of the gains, blind to the initial sampling offset).
+Difference largest_difference(const Curve& mine, const Curve& ref, bool from_start) {
+  Difference out;
+  const auto mine_0 = trends::initial_m(mine), ref_0 = trends::initial_m(ref);
+  if (!mine_0 || !ref_0) return out;
+  // Every study point shares time.output_every_s, so the samples fall at the same times.
+  for (std::size_t i = 0; i < mine.t_s.size(); ++i) {
+    const auto m_ref = trends::m_at(ref, mine.t_s[i]);
+    if (!m_ref || !mine.m[i]) continue;
+    const double d = from_start ? (*mine.m[i] - *mine_0) - (*m_ref - *ref_0) : *mine.m[i] - *m_ref;
+    out.largest = std::max(out.largest.value_or(0.0), std::abs(d));
+    ++out.samples;
+  }
+  return out;
+}
+
+json convergence_table(const trends::StudyData& study, const std::string& tier) {
+  json out = {{"tier", tier}, {"study", study.name}, {"study_id", study.study_id},
               {"reference_dp_mm", nullptr}, {"rows", json::array()}};
-  if (!study.found) return out;
+  std::set<double> resolutions;
   const trends::RunData* finest = nullptr;
   for (const auto& run : study.runs) {
-    const json dp = trends::scene_value(run.scene, "resolution.dp_mm");
-    if (!run.completed() || !dp.is_number()) continue;
-    if (!finest ||
-        dp.get<double>() < trends::scene_value(finest->scene, "resolution.dp_mm").get<double>()) {
-      finest = &run;
-    }
+    const auto dp = dp_mm_of(run);
+    if (!dp) continue;
+    resolutions.insert(*dp);
+    if (run.completed() && (!finest || *dp < *dp_mm_of(*finest))) finest = &run;
   }
-  if (finest) out["reference_dp_mm"] = trends::scene_value(finest->scene, "resolution.dp_mm");
+  if (resolutions.size() < 2) return out;  // not a resolution ladder
+  if (finest) out["reference_dp_mm"] = *dp_mm_of(*finest);
   for (const auto& run : study.runs) {
     json row = {{"dp_mm", trends::scene_value(run.scene, "resolution.dp_mm")},
                 {"status", to_string(run.status)},
@@ -70,22 +99,30 @@ json evaluate_convergence(const Store& store, const std::string& tier) {
     for (const std::string volume : {"one", "two"}) {
       const Curve* mine = trends::curve_of(run, volume);
       const Curve* ref = finest ? trends::curve_of(*finest, volume) : nullptr;
-      std::optional<double> worst;
+      Difference of_m, of_gain;
       if (mine && ref && run.completed()) {
-        // Every study point shares time.output_every_s, so the samples fall at the same times.
-        for (std::size_t i = 0; i < mine->t_s.size(); ++i) {
-          const auto m_ref = trends::m_at(*ref, mine->t_s[i]);
-          if (!m_ref || !mine->m[i]) continue;
-          worst = std::max(worst.value_or(0.0), std::abs(*mine->m[i] - *m_ref));
-          if (volume == "one") ++compared;
-        }
+        of_m = largest_difference(*mine, *ref, false);
+        of_gain = largest_difference(*mine, *ref, true);
       }
-      row["max_abs_diff_" + volume] = worst ? json(*worst) : json(nullptr);
+      if (volume == "one") compared = of_m.samples;
+      row["max_abs_diff_" + volume] = of_m.largest ? json(*of_m.largest) : json(nullptr);
+      row["max_abs_gain_diff_" + volume] =
+          of_gain.largest ? json(*of_gain.largest) : json(nullptr);
     }
     row["samples"] = compared;
     out["rows"].push_back(row);
   }
   return out;
+}
+
+}  // namespace
+
+json evaluate_convergence(const Store& store, const std::string& tier) {
+  return convergence_table(trends::load_study(store, "convergence", tier), tier);
+}
+
+json convergence_of_study(const Store& store, const StudyRecord& study) {
+  return convergence_table(trends::load_study_by_id(store, study.study_id, study.name), study.tier);
 }
 
 }  // namespace twinmix::orchestrator

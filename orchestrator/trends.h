@@ -24,11 +24,16 @@ inline constexpr const char* kVerdictNotRun = "not run";
 //  "counts": {"holds": n, ...}}. Uses the latest study of each name submitted at `tier`.
 nlohmann::json evaluate_trends(const Store& store, const std::string& tier);
 
-// The convergence study at `tier`: for each resolution, the largest |<M>(t) - <M>_finest(t)| over
-// the common samples of both volumes, against the run's wall time.
-// {"tier", "study", "reference_dp_mm", "rows": [{"dp_mm", "status", "wall_seconds",
-//  "particles", "max_abs_diff_one", "max_abs_diff_two", "samples"}]}; "rows" is empty when the
-// study was not run.
+// The convergence study at `tier`: for each resolution, the largest difference from the finest
+// completed resolution's run over the common samples, of <M>(t) itself and of its gain
+// <M>(t) - <M>(0) (which leaves out how each resolution samples the same initial interface),
+// per volume, against the run's wall time.
+// {"tier", "study", "study_id", "reference_dp_mm", "rows": [{"dp_mm", "status", "wall_seconds",
+//  "particles", "max_abs_diff_one", "max_abs_diff_two", "max_abs_gain_diff_one",
+//  "max_abs_gain_diff_two", "samples"}]}; "rows" is empty when the study was not run.
 nlohmann::json evaluate_convergence(const Store& store, const std::string& tier);
+
+// The same table for any study whose runs differ in resolution.dp_mm ("rows" empty otherwise).
+nlohmann::json convergence_of_study(const Store& store, const StudyRecord& study);
 
 }  // namespace twinmix::orchestrator

@@ -36,15 +36,24 @@ double StudyData::wall_seconds() const {
 }
 
 StudyData load_study(const Store& store, const std::string& name, const std::string& tier) {
+  std::optional<std::string> latest;
+  for (const auto& status : store.studies()) {  // ordered by submission: keep the last
+    if (status.study.name == name && status.study.tier == tier) latest = status.study.study_id;
+  }
+  if (!latest) {
+    StudyData none;
+    none.name = name;
+    return none;
+  }
+  return load_study_by_id(store, *latest, name);
+}
+
+StudyData load_study_by_id(const Store& store, const std::string& study_id,
+                           const std::string& name) {
   StudyData out;
   out.name = name;
-  for (const auto& status : store.studies()) {  // ordered by submission: keep the last
-    if (status.study.name == name && status.study.tier == tier) {
-      out.found = true;
-      out.study_id = status.study.study_id;
-    }
-  }
-  if (!out.found) return out;
+  out.found = true;
+  out.study_id = study_id;
   std::set<std::string> seen;
   for (const auto& record : store.study_runs(out.study_id)) {
     if (!seen.insert(record.run.run_id).second) continue;

@@ -34,6 +34,9 @@ struct StudyData {
 
 // The most recently submitted study called `name` at `tier` (found = false when none).
 StudyData load_study(const Store& store, const std::string& name, const std::string& tier);
+// The study with this id (its runs; `name` is only carried along).
+StudyData load_study_by_id(const Store& store, const std::string& study_id,
+                           const std::string& name);
 
 // A value of a resolved (nested) scene by its path "group.key"; null when absent.
 nlohmann::json scene_value(const nlohmann::json& scene, const std::string& path);

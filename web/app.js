@@ -135,11 +135,16 @@ async function renderStudy(id) {
       <section><h2>&lt;M&gt;(t)</h2><div class="charts"><div class="chart" id="chart-one"></div><div class="chart" id="chart-two"></div></div>
         <p class="muted" id="curves-note"></p></section>
       <section id="convergence-section" hidden><h2>Error against run time</h2><div class="chart" id="chart-convergence"></div>
-        <p class="muted">RMS difference of &lt;M&gt;(t) (both volumes) from the finest resolution's run, against its wall time.</p></section>
+        <p class="muted">Largest difference from the finest resolution's run over the samples, of &lt;M&gt;(t) and of its gain
+          &lt;M&gt;(t) − &lt;M&gt;(0) (which leaves out how each resolution samples the initial interface), against each run's wall time
+          (docs/trends.md, "Convergence").</p><table id="convergence-table"></table></section>
       <section><h2>Trends</h2><div id="trends" class="muted">…</div></section>`;
     state.curves.clear();
-    loadTrends(id);
+    state.trendsKey = null;
   }
+  // The trends and the convergence table change only when a run ends.
+  const ended = runs.filter((r) => !['queued', 'running'].includes(r.status)).map((r) => `${r.run_id}:${r.status}`).join(',');
+  if (state.trendsKey !== ended) { state.trendsKey = ended; loadTrends(id); }
   document.getElementById('study-head').innerHTML = `
     <h2>${esc(s.name)} <span class="state ${esc(s.state)}">${esc(s.state)}</span></h2>
     <p class="muted">${esc(s.description)}</p>
@@ -192,7 +197,6 @@ async function loadCurves(runs, names) {
   document.getElementById('curves-note').textContent = entries.length
     ? `${entries.length} run(s) with curves`
     : (done.length ? 'the finished runs recorded no <M>(t) curves (analysis.mixing off?)' : 'curves appear as runs finish');
-  drawConvergence(names, entries);
 }
 
 function drawCurves(elementId, title, entries, key, label) {
@@ -217,41 +221,40 @@ function drawCurves(elementId, title, entries, key, label) {
     axes: [{ label: 't (s)' }, { label: '<M>' }] }, data, el);
 }
 
-function drawConvergence(names, entries) {
+// The service's convergence table (orchestrator/trends.h): one point per coarser resolution.
+function drawConvergence(convergence) {
   const section = document.getElementById('convergence-section');
-  const key = 'resolution.dp_mm';
-  if (!names.includes(key) || entries.length < 2) { section.hidden = true; return; }
+  const rows = (convergence && convergence.rows) || [];
+  if (rows.length < 2) { section.hidden = true; return; }
   section.hidden = false;
-  const finest = entries.reduce((a, b) => (b.run.parameters[key] < a.run.parameters[key] ? b : a));
-  const reference = (vol, t) => {
-    const ts = finest.curves.t_s; const ys = finest.curves[vol] || [];
-    for (let i = 0; i + 1 < ts.length; ++i) {
-      if (t >= ts[i] && t <= ts[i + 1] && ys[i] != null && ys[i + 1] != null) return ys[i] + (ys[i + 1] - ys[i]) * (t - ts[i]) / (ts[i + 1] - ts[i] || 1);
-    }
-    return null;
-  };
-  const points = entries.filter((e) => e !== finest && e.run.wall_seconds).map((e) => {
-    let sum = 0; let n = 0;
-    for (const vol of ['volume_one', 'volume_two']) {
-      e.curves.t_s.forEach((t, i) => { const r = reference(vol, t); const y = (e.curves[vol] || [])[i]; if (r != null && y != null) { sum += (y - r) ** 2; n += 1; } });
-    }
-    return { wall: e.run.wall_seconds, error: n ? Math.sqrt(sum / n) : null, dp: e.run.parameters[key] };
-  }).filter((p) => p.error != null).sort((a, b) => a.wall - b.wall);
+  const KEYS = [['max_abs_diff_one', 'V1 <M>'], ['max_abs_diff_two', 'V2 <M>'],
+    ['max_abs_gain_diff_one', 'V1 gain'], ['max_abs_gain_diff_two', 'V2 gain']];
+  document.getElementById('convergence-table').innerHTML = `<thead><tr><th>dp (mm)</th><th>status</th><th>particles</th><th>wall time</th>${
+    KEYS.map(([, label]) => `<th>${esc(label)}</th>`).join('')}</tr></thead><tbody>${
+    rows.map((r) => `<tr><td class="num">${fmt(r.dp_mm)}</td><td>${esc(r.status)}</td><td class="num">${r.particles ?? ''}</td>
+      <td class="num">${seconds(r.wall_seconds)}</td>${KEYS.map(([k]) => `<td class="num">${r[k] != null ? fmt(r[k]) : ''}</td>`).join('')}</tr>`).join('')}</tbody>`;
+  // Log axes: the reference itself (difference 0) and runs without a difference are left out.
+  const points = rows.filter((r) => r.dp_mm !== convergence.reference_dp_mm && r.wall_seconds > 0)
+    .sort((a, b) => a.wall_seconds - b.wall_seconds);
   const el = document.getElementById('chart-convergence');
   const signature = JSON.stringify(points);
   if (el.dataset.signature === signature) return;
   el.dataset.signature = signature;
   el.innerHTML = '';
+  el.dataset.series = String(points.length);
   if (!points.length) return;
-  new uPlot({ title: `RMS <M> difference from dp = ${finest.run.parameters[key]} mm`, width: Math.max(320, el.clientWidth || 600), height: CHART_HEIGHT,
-    series: [{ label: 'wall time (s)' }, { label: 'RMS difference', stroke: PALETTE[1], width: 2, points: { size: 8 } }],
-    scales: { x: { time: false, distr: 3 }, y: { distr: 3 } }, axes: [{ label: 'wall time (s)' }, { label: 'RMS difference of <M>' }] },
-  [points.map((p) => p.wall), points.map((p) => p.error)], el);
+  const positive = (v) => (v > 0 ? v : null);
+  new uPlot({ title: `Difference from dp = ${convergence.reference_dp_mm} mm`, width: Math.max(320, el.clientWidth || 600), height: CHART_HEIGHT,
+    series: [{ label: 'wall time (s)' }].concat(KEYS.map(([, label], i) => ({ label, stroke: PALETTE[i % PALETTE.length], width: 2, points: { size: 8 } }))),
+    scales: { x: { time: false, distr: 3 }, y: { distr: 3 } }, axes: [{ label: 'wall time (s)' }, { label: 'largest difference' }] },
+  [points.map((p) => p.wall_seconds)].concat(KEYS.map(([k]) => points.map((p) => positive(p[k])))), el);
 }
 
 async function loadTrends(id) {
   const el = document.getElementById('trends');
   const { status, body } = await api(`/api/studies/${encodeURIComponent(id)}/trends`);
+  if (state.route.name !== 'study' || state.route.id !== id) return;
+  drawConvergence(status === 200 ? body.convergence : null);
   if (status === 501) { el.textContent = 'The trend checker is not part of this service yet.'; return; }
   if (status !== 200) { el.textContent = body.error?.message || `error ${status}`; return; }
   const claims = body.claims || body.trends || [];

@@ -1,7 +1,8 @@
 // End-to-end test of the dashboard in headless Chromium (Debian's /usr/bin/chromium, driven by
 // playwright-core from web/node_modules): starts `twinmix serve` on a free loopback port with a
 // fresh database, loads the dashboard, submits a tiny kneading study through its form, and
-// checks that the run's progress bar moves and that its <M>(t) curves appear in both charts.
+// checks that the run's progress bar moves and that its <M>(t) curves appear in both charts; then
+// submits a two-resolution ladder and checks that its page shows the convergence table and chart.
 //
 // usage: node tests/e2e/dashboard.mjs TWINMIX_BINARY SOURCE_DIR
 // Exits 77 (CTest: skipped) when chromium or playwright-core is missing, saying which.
@@ -41,6 +42,9 @@ const study = {
           stability: { max_density_deviation: 0.5, max_wall_penetration_dp: 100 } },
   axes: { 'geometry.stagger_deg': [60] },
 };
+// A resolution ladder of the same block: its page draws the service's convergence table.
+const ladder = { ...study, name: 'e2e-ladder', description: 'two resolutions for the convergence chart',
+  base: { ...study.base, time: { end_s: 0.3, output_every_s: 0.1 } }, axes: { 'resolution.dp_mm': [4.0, 5.0] } };
 
 const work = mkdtempSync(path.join(tmpdir(), 'twinmix-e2e-'));
 const server = spawn(twinmix, ['serve', '--db', path.join(work, 'e2e.db'), '--port', '0', '--workers', '1',
@@ -121,6 +125,20 @@ try {
   }), null, { timeout: 15000 });
   const legend = await page.textContent('#chart-one');
   if (!legend.includes('stagger_deg=60')) throw new Error(`the legend does not name the parameter: ${legend}`);
+  // A resolution ladder: its page shows the convergence table and chart once both runs end.
+  await page.goto(url);
+  await page.waitForSelector('#spec');
+  await page.fill('#spec', JSON.stringify(ladder));
+  await page.click('#submit');
+  await page.waitForFunction(() => location.hash.startsWith('#/study/') && document.querySelector('.bar[data-run]'), null, { timeout: 10000 });
+  await page.waitForFunction(() => {
+    const section = document.getElementById('convergence-section');
+    const chart = document.getElementById('chart-convergence');
+    return section && !section.hidden && document.querySelectorAll('#convergence-table tbody tr').length === 2 &&
+      chart.dataset.series === '1' && chart.querySelector('canvas');
+  }, null, { timeout: 60000 });
+  const convergence = await page.textContent('#convergence-table');
+  if (!convergence.includes('completed')) throw new Error(`the convergence table shows no completed run: ${convergence}`);
   if (pageErrors.length) throw new Error(`errors in the page: ${pageErrors.join('; ')}`);
   console.log(`PASSED in ${((Date.now() - started) / 1000).toFixed(1)} s (browser start to curves)`);
 } catch (e) {
