@@ -43,9 +43,15 @@ void print_table(const nlohmann::json& report, const nlohmann::json& convergence
               << "|---|---|---|---|---|---|---|---|\n";
     for (const auto& row : convergence["rows"]) {
       std::cout << "| " << row["dp_mm"].dump() << " | " << row["status"].get<std::string>();
-      for (const char* key : {"particles", "wall_seconds", "max_abs_diff_one", "max_abs_diff_two",
+      std::cout << " | " << row["particles"].dump();
+      for (const char* key : {"wall_seconds", "max_abs_diff_one", "max_abs_diff_two",
                               "max_abs_gain_diff_one", "max_abs_gain_diff_two"}) {
-        std::cout << " | " << row[key].dump();
+        std::cout << " | ";
+        if (row[key].is_number()) {
+          std::cout << std::defaultfloat << std::setprecision(3) << row[key].get<double>();
+        } else {
+          std::cout << "-";
+        }
       }
       std::cout << " |\n";
     }
