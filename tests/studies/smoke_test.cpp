@@ -37,18 +37,21 @@ bool holds(const json& report, const std::string& id) {
   return verdict(report, id).rfind(kVerdictHolds, 0) == 0;
 }
 
-TEST(SmokeStudies, Fig09AndThePitchSweepRunAndTheirRobustClaimsHold) {
+// fig09, the pitch sweep (fig10) and the kneading-gap sweep (fig12): every claim that holds at the
+// smoke tier (docs/trends.md, "Measured: smoke tier") belongs to one of them.
+TEST(SmokeStudies, Fig09ThePitchAndTheKneadingGapSweepsRunAndTheClaimsThatHoldHold) {
   testing::TempDir dir;
   const std::string db = dir / "smoke.db";
-  ASSERT_EQ(run_study("fig09", db), 0) << testing::read_text(db + ".fig09.log");
-  ASSERT_EQ(run_study("fig10", db), 0) << testing::read_text(db + ".fig10.log");
+  for (const std::string name : {"fig09", "fig10", "fig12"}) {
+    ASSERT_EQ(run_study(name, db), 0) << testing::read_text(db + "." + name + ".log");
+  }
 
   const Store store(db, Store::Access::ReadOnly);
   const json report = evaluate_trends(store, "smoke");
-  // Every claim of the two studies was evaluated on completed runs.
+  // Every claim of these studies alone was evaluated on completed runs.
   for (const auto& row : report["claims"]) {
     const std::string study = row["study"];
-    if (study == "fig09" || study == "fig10") {
+    if (study == "fig09" || study == "fig10" || study == "fig12") {
       EXPECT_NE(row["verdict"], kVerdictNotRun) << row.dump();
     }
   }
@@ -56,6 +59,13 @@ TEST(SmokeStudies, Fig09AndThePitchSweepRunAndTheirRobustClaimsHold) {
   // the right-handed screw conveys toward +z.
   EXPECT_TRUE(holds(report, "kneading_axial_dominant")) << verdict(report, "kneading_axial_dominant");
   EXPECT_TRUE(holds(report, "screws_convey_plus_z")) << verdict(report, "screws_convey_plus_z");
+  // Holds at this tier too (ratio 2.18 against the claim's 2 to 4.5, docs/trends.md), though not at
+  // the reduced tier (1.63): a regression pin on the smoke runs, not a reproduction of Figure 6c.
+  EXPECT_TRUE(holds(report, "kneading_speed_3x_screw")) << verdict(report, "kneading_speed_3x_screw");
+  // The kneading block's cross-channel mixing grows with the gap; its axial mixing barely changes.
+  EXPECT_TRUE(holds(report, "gap_increases_kneading_cross"))
+      << verdict(report, "gap_increases_kneading_cross");
+  EXPECT_TRUE(holds(report, "gap_kneading_axial_weak")) << verdict(report, "gap_kneading_axial_weak");
 }
 
 }  // namespace
