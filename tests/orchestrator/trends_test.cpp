@@ -291,7 +291,9 @@ TEST(Trends, ConvergenceGainDifferenceLeavesOutTheInitialOffset) {
     r.mixing["one"] = ramp(0.1 + offset, 0.6 + offset, 1, r.t_s);
     return r;
   });
-  for (const auto& r : evaluate_convergence(store, "smoke")["rows"]) {
+  const json c = evaluate_convergence(store, "smoke");
+  ASSERT_EQ(c["rows"].size(), 4u);
+  for (const auto& r : c["rows"]) {
     const double dp = r["dp_mm"].get<double>();
     EXPECT_NEAR(r["max_abs_diff_one"].get<double>(), (dp - 1.5) * 0.1, 1e-12) << dp;
     EXPECT_NEAR(r["max_abs_gain_diff_one"].get<double>(), 0.0, 1e-12) << dp;
