@@ -82,14 +82,18 @@ json convergence_table(const trends::StudyData& study, const std::string& tier) 
               {"reference_dp_mm", nullptr}, {"rows", json::array()}};
   std::set<double> resolutions;
   const trends::RunData* finest = nullptr;
+  double finest_dp_mm = 0;
   for (const auto& run : study.runs) {
     const auto dp = dp_mm_of(run);
     if (!dp) continue;
     resolutions.insert(*dp);
-    if (run.completed() && (!finest || *dp < *dp_mm_of(*finest))) finest = &run;
+    if (run.completed() && (!finest || *dp < finest_dp_mm)) {
+      finest = &run;
+      finest_dp_mm = *dp;
+    }
   }
   if (resolutions.size() < 2) return out;  // not a resolution ladder
-  if (finest) out["reference_dp_mm"] = *dp_mm_of(*finest);
+  if (finest) out["reference_dp_mm"] = finest_dp_mm;
   for (const auto& run : study.runs) {
     json row = {{"dp_mm", trends::scene_value(run.scene, "resolution.dp_mm")},
                 {"status", to_string(run.status)},
