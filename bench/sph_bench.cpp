@@ -36,8 +36,10 @@ void BM_FluidRates(benchmark::State& state) {
   const sph::Constants k = sph::derive_constants(sc, s);
   sph::NeighbourGrid grid;
   grid.build(s.particles, s.domain, k.kernel.support());
+  sph::NeighbourList list;
+  list.build(s.particles, grid, true);
   sph::Rates rates;
-  for (auto _ : state) sph::compute_fluid_rates(s.particles, grid, k, rates);
+  for (auto _ : state) sph::compute_fluid_rates(s.particles, list, k, rates);
   state.SetItemsProcessed(state.iterations() * s.particles.size());
 }
 
@@ -51,7 +53,19 @@ void BM_Step(benchmark::State& state) {
 
 }  // namespace
 
+void BM_NeighbourList(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  sph::Setup s = box(n);
+  s.particles.finalise();
+  sph::NeighbourGrid grid;
+  grid.build(s.particles, s.domain, 3 * 0.75e-3);
+  sph::NeighbourList list;
+  for (auto _ : state) list.build(s.particles, grid, true);
+  state.SetItemsProcessed(state.iterations() * s.particles.size());
+}
+
 BENCHMARK(BM_NeighbourGrid)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourList)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FluidRates)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

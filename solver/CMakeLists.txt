@@ -26,3 +26,9 @@ target_compile_definitions(twinmix_scene PUBLIC TWINMIX_MODEL_VERSION="${TWINMIX
 
 add_library(twinmix_solver INTERFACE)
 target_link_libraries(twinmix_solver INTERFACE twinmix_run)
+
+# The pair loops (solver/sph/pair_loops.cpp) vectorise only when the compiler may evaluate both
+# pieces of the kernel's branch-free select (a division in the unused one) and call sqrt without
+# errno: neither flag changes a value the loops compute (docs/performance.md).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sph/pair_loops.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -4,7 +4,7 @@
 
 namespace twinmix::sph {
 
-void filter_density_shepard(Particles& ps, const NeighbourGrid& grid, const Constants& k,
+void filter_density_shepard(Particles& ps, const NeighbourList& list, const Constants& k,
                             std::vector<double>& scratch) {
   scratch.resize(ps.n_fluid);
   const bool adami = k.wall_model == WallModel::Adami2012;
@@ -14,10 +14,13 @@ void filter_density_shepard(Particles& ps, const NeighbourGrid& grid, const Cons
   const Eigen::Vector3d hydrostatic =
       k.body_force_m_s2.isZero() ? Eigen::Vector3d::Zero()
                                  : Eigen::Vector3d(k.rho0_kg_m3 * k.body_force_m_s2 / (k.c_m_s * k.c_m_s));
+  const MinimumImage mi(list.domain());
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < ps.n_fluid; ++a) {
     double num = ps.mass[a] * w0, den = ps.mass[a] / ps.rho[a] * w0;
-    grid.for_each_neighbour(ps, a, [&](std::size_t b, double dx, double dy, double dz, double r2) {
+    auto pair = [&](std::size_t b) {
+      const double dx = mi(0, ps.x[a] - ps.x[b]), dy = mi(1, ps.y[a] - ps.y[b]),
+                   dz = mi(2, ps.z[a] - ps.z[b]), r2 = dx * dx + dy * dy + dz * dz;
       const double w = k.kernel.value(std::sqrt(r2));
       const double to_a = hydrostatic.x() * dx + hydrostatic.y() * dy + hydrostatic.z() * dz;
       if (b < ps.n_fluid) {
@@ -27,7 +30,9 @@ void filter_density_shepard(Particles& ps, const NeighbourGrid& grid, const Cons
         const double vol = ps.mass[b] / k.rho0_kg_m3;
         num += vol * ps.rho[b] * w + vol * to_a * w, den += vol * w;
       }
-    });
+    };
+    for (std::uint32_t b : list.fluid_of(a)) pair(b);
+    for (std::uint32_t b : list.walls_of(a)) pair(b);
     scratch[a] = num / den;
   }
 #pragma omp parallel for schedule(static)

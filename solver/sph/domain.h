@@ -30,4 +30,18 @@ struct Domain {
   }
 };
 
+// r_a - r_b along one axis as the minimum image, in double, without a branch or a library call
+// (so that a loop over pairs vectorises): a neighbour's raw separation lies within 2h of 0 or of
+// +-L, and 2h < L / 2 (the grid needs L >= 5h). A non-periodic axis has period 0, which leaves d
+// as it is. Antisymmetric to the bit, as Domain::wrap_delta.
+struct MinimumImage {
+  double period[3], half[3];
+  explicit MinimumImage(const Domain& d) {
+    for (int a = 0; a < 3; ++a) period[a] = d.periodic[a] ? d.length(a) : 0, half[a] = period[a] / 2;
+  }
+  double operator()(int axis, double d) const {
+    return d - period[axis] * (double(d > half[axis]) - double(d < -half[axis]));
+  }
+};
+
 }  // namespace twinmix::sph

@@ -47,6 +47,7 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
   }
 
   n_cells_ = ncell;
+  ++build_count_;
   cell_of_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     std::int32_t k[3];
@@ -73,10 +74,11 @@ void NeighbourGrid::sort_into(SortedCells& cells, std::size_t first, std::size_t
   for (std::size_t i = first; i < last; ++i) {
     cells.order[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
-  cells.sx.resize(n), cells.sy.resize(n), cells.sz.resize(n);
+  cells.fx.resize(n), cells.fy.resize(n), cells.fz.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = cells.order[k];
-    cells.sx[k] = ps.x[i], cells.sy[k] = ps.y[i], cells.sz[k] = ps.z[i];
+    cells.fx[k] = float(ps.x[i] - lo_[0]), cells.fy[k] = float(ps.y[i] - lo_[1]);
+    cells.fz[k] = float(ps.z[i] - lo_[2]);
   }
 }
 

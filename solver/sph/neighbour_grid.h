@@ -12,11 +12,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
 
 #include "solver/sph/domain.h"
+#include "solver/sph/pair_loops.h"
 #include "solver/sph/particles.h"
 
 namespace twinmix::sph {
@@ -27,32 +29,21 @@ struct ParticlesSpreadTooFar : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The neighbours of one particle, split into fluid and wall particles, in structure-of-arrays form
-// so that the pair terms run as tight loops. One list per thread, reused from particle to particle;
-// its arrays only grow.
-struct NeighbourList {
-  struct Part {
-    std::vector<std::uint32_t> j;
-    std::vector<double> dx, dy, dz, r2;  // r_i - r_j (minimum image) and its squared length
-    std::size_t n = 0;
-    std::size_t size() const { return n; }
-    void push(std::uint32_t index, double x, double y, double z, double rr) {
-      if (n == j.size()) grow();
-      j[n] = index, dx[n] = x, dy[n] = y, dz[n] = z, r2[n] = rr;
-      ++n;
-    }
-    void grow() {
-      const std::size_t c = std::max<std::size_t>(64, 2 * j.size());
-      j.resize(c), dx.resize(c), dy.resize(c), dz.resize(c), r2.resize(c);
-    }
-  };
-  Part fluid, wall;
-  std::vector<std::uint32_t> hits;  // scratch: slots of the candidates within the radius
+// A growing buffer of particle indices (its storage only grows), filled by NeighbourGrid::append_*.
+struct IndexBuffer {
+  std::vector<std::uint32_t> j;
+  std::size_t n = 0;
+  // Room for `extra` more indices after the n held.
+  std::uint32_t* room(std::size_t extra) {
+    if (n + extra > j.size()) j.resize(std::max(2 * j.size(), n + extra + 1024));
+    return j.data() + n;
+  }
 };
 
 class NeighbourGrid {
  public:
   static constexpr int kReach = 2;  // cells per radius: the stencil spans -2..2 cells per axis
+  static constexpr double kFloatScanMargin = 1e-4;  // of the squared radius (append_*)
   static constexpr std::int64_t kMaxCellsPerParticle = 64;
   static constexpr std::int64_t kMinCellCap = std::int64_t(1) << 24;  // 3 x 64 MiB of cell starts
 
@@ -84,13 +75,32 @@ class NeighbourGrid {
     visit<1>(wall_, ps, i, f, radius2_ / 4);
   }
 
-  // Fills `out` with the neighbours of particle i, in the order for_each_neighbour visits them.
-  void gather(const Particles& ps, std::size_t i, NeighbourList& out) const {
-    gather_part(fluid_, ps, i, out.fluid, out.hits);
-    gather_part(wall_, ps, i, out.wall, out.hits);
+  // The candidates of one cell's stencil, gathered once for all the particles of the cell: their
+  // float positions relative to the grid's origin, moved to the image the stencil sees, and their
+  // indices, in the order for_each_neighbour visits them. One per thread and kind of particle.
+  struct Candidates {
+    std::vector<float> x, y, z;
+    std::vector<std::uint32_t> j;
+    std::size_t n = 0;
+    std::int32_t cell = -1;
+    std::uint64_t build = 0;  // the grid build the candidates were gathered from
+  };
+
+  // Appends to `out` the indices of the fluid (wall) particles j != i within the radius of
+  // particle i (and, within kFloatScanMargin of it, perhaps a few beyond), in the order
+  // for_each_neighbour visits them. `cache` holds the candidates of the last cell asked for.
+  void append_fluid_neighbours(const Particles& ps, std::size_t i, Candidates& cache,
+                               IndexBuffer& out) const {
+    append(fluid_, ps, i, cache, out);
+  }
+  void append_wall_neighbours(const Particles& ps, std::size_t i, Candidates& cache,
+                              IndexBuffer& out) const {
+    append(wall_, ps, i, cache, out);
   }
 
   std::array<std::int32_t, 3> cells() const { return n_; }
+  const Domain& domain() const { return domain_; }
+  double radius() const { return std::sqrt(radius2_); }
   // Fluid particle indices in cell order.
   const std::vector<std::uint32_t>& fluid_cell_order() const { return fluid_.order; }
 
@@ -103,7 +113,7 @@ class NeighbourGrid {
   struct SortedCells {
     std::vector<std::int32_t> start;   // first slot of each cell, plus an end marker
     std::vector<std::uint32_t> order;  // particle indices sorted by cell, stable
-    std::vector<double> sx, sy, sz;    // positions in cell order
+    std::vector<float> fx, fy, fz;     // positions in cell order, relative to the grid's origin
   };
 
   void sort_into(SortedCells& cells, std::size_t first, std::size_t last, const Particles& ps);
@@ -139,38 +149,45 @@ class NeighbourGrid {
              double within2) const {
     for_each_run<Reach>(cells, ps, i, [&](std::int32_t begin, std::int32_t end, double rx, double ry, double rz) {
       for (std::int32_t k = begin; k < end; ++k) {
-        const double dx = rx - cells.sx[k], dy = ry - cells.sy[k], dz = rz - cells.sz[k];
+        const std::uint32_t j = cells.order[k];
+        const double dx = rx - ps.x[j], dy = ry - ps.y[j], dz = rz - ps.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 < within2 && cells.order[k] != i) f(std::size_t(cells.order[k]), dx, dy, dz, r2);
+        if (r2 < within2 && j != i) f(std::size_t(j), dx, dy, dz, r2);
       }
     });
   }
 
-  // Two phases per run: a branch-free scan that writes every candidate's slot and advances only
-  // on a hit (the 27 % hit rate of the stencil costs no branch mispredictions and one store per
-  // candidate), then the hits' separations into the list.
-  void gather_part(const SortedCells& cells, const Particles& ps, std::size_t i,
-                   NeighbourList::Part& out, std::vector<std::uint32_t>& hits) const {
-    out.n = 0;
-    const std::uint32_t self = static_cast<std::uint32_t>(i);
+  // The float scan of pair_loops.h over the cell's candidates, against the radius widened by
+  // kFloatScanMargin: float positions relative to the grid's origin are within a few 1e-8 m of
+  // the true ones, so no pair within the radius is missed; the few beyond it that come too are
+  // pairs the kernel gives exactly zero.
+  void append(const SortedCells& cells, const Particles& ps, std::size_t i, Candidates& cache,
+              IndexBuffer& out) const {
+    if (cache.cell != cell_of_[i] || cache.build != build_count_) gather_candidates(cells, ps, i, cache);
+    std::uint32_t* to = out.room(cache.n);
+    out.n += scan_candidates(cache.x.data(), cache.y.data(), cache.z.data(), cache.j.data(), 0,
+                             cache.n, float(ps.x[i] - lo_[0]), float(ps.y[i] - lo_[1]),
+                             float(ps.z[i] - lo_[2]), float(radius2_ * (1 + kFloatScanMargin)),
+                             static_cast<std::uint32_t>(i), to);
+  }
+
+  void gather_candidates(const SortedCells& cells, const Particles& ps, std::size_t i,
+                         Candidates& cache) const {
+    cache.cell = cell_of_[i], cache.build = build_count_, cache.n = 0;
     for_each_run(cells, ps, i, [&](std::int32_t begin, std::int32_t end, double rx, double ry, double rz) {
-      const std::size_t span = static_cast<std::size_t>(end - begin);
-      if (hits.size() < span) hits.resize(std::max<std::size_t>(2 * span, 64));
-      std::size_t n = 0;
-      for (std::int32_t k = begin; k < end; ++k) {
-        const double dx = rx - cells.sx[k], dy = ry - cells.sy[k], dz = rz - cells.sz[k];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        hits[n] = static_cast<std::uint32_t>(k);
-        n += (r2 < radius2_) & (cells.order[k] != self);
+      const std::size_t count = static_cast<std::size_t>(end - begin), at = cache.n;
+      if (at + count > cache.j.size()) {
+        const std::size_t c = std::max<std::size_t>(2 * (at + count), 512);
+        cache.x.resize(c), cache.y.resize(c), cache.z.resize(c), cache.j.resize(c);
       }
-      while (out.n + n > out.j.size()) out.grow();
-      for (std::size_t h = 0; h < n; ++h) {
-        const std::uint32_t k = hits[h];
-        const double dx = rx - cells.sx[k], dy = ry - cells.sy[k], dz = rz - cells.sz[k];
-        const std::size_t m = out.n++;
-        out.j[m] = cells.order[k], out.dx[m] = dx, out.dy[m] = dy, out.dz[m] = dz;
-        out.r2[m] = dx * dx + dy * dy + dz * dz;
+      // The image shift moves the candidates instead of the particle.
+      const float sx = float(rx - ps.x[i]), sy = float(ry - ps.y[i]), sz = float(rz - ps.z[i]);
+      for (std::size_t c = 0; c < count; ++c) {
+        const std::size_t k = std::size_t(begin) + c;
+        cache.x[at + c] = cells.fx[k] - sx, cache.y[at + c] = cells.fy[k] - sy;
+        cache.z[at + c] = cells.fz[k] - sz, cache.j[at + c] = cells.order[k];
       }
+      cache.n += count;
     });
   }
 
@@ -212,6 +229,7 @@ class NeighbourGrid {
   std::int64_t n_cells_ = 0;
   double radius2_ = 0;
   std::vector<std::int32_t> cell_of_;  // cell of each particle
+  std::uint64_t build_count_ = 0;      // builds so far (Candidates caches refer to one)
   SortedCells fluid_, wall_;
 };
 

@@ -1,5 +1,7 @@
 #include "solver/sph/simulation.h"
 
+#include "solver/sph/walls.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -38,11 +40,11 @@ void Simulation::step(double t_stop) {
   move_walls(particles_, setup_.bodies, setup_.domain, time_s_);
   find_neighbours();
   if (constants_.wall_push_out &&
-      push_fluid_out_of_walls(particles_, grid_, setup_.domain, constants_.dp_m) > 0) {
-    grid_.build(particles_, setup_.domain, constants_.kernel.support());  // the moved ones' cells
+      push_fluid_out_of_walls(particles_, neighbours_, constants_.dp_m) > 0) {
+    build_neighbour_list();  // the moved ones' cells and neighbours
   }
   integrate_density(dt);
-  if (density_filter_due()) filter_density_shepard(particles_, grid_, constants_, filtered_rho_);
+  if (density_filter_due()) filter_density_shepard(particles_, neighbours_, constants_, filtered_rho_);
   update_pressure(particles_, constants_);
   kick(dt / 2);  // v* for the viscous term and the wall's no-slip velocity
   evaluate_accelerations();
@@ -72,25 +74,29 @@ void Simulation::restore(Particles state, double time_s, std::size_t steps, doub
 }
 
 void Simulation::find_neighbours() {
-  grid_.build(particles_, setup_.domain, constants_.kernel.support());
   if (steps_ % kReorderEverySteps == 0) {
-    sort_fluid_by_cell();
     grid_.build(particles_, setup_.domain, constants_.kernel.support());
+    sort_fluid_by_cell();
   }
+  build_neighbour_list();
+}
+
+void Simulation::build_neighbour_list() {
+  grid_.build(particles_, setup_.domain, constants_.kernel.support());
+  const bool wall_lists =
+      with_wall_model(constants_.wall_model, [](auto walls) { return decltype(walls)::kNeedsWallLists; });
+  neighbours_.build(particles_, grid_, wall_lists);
 }
 
 void Simulation::integrate_density(double dt) {
-  compute_density_rate(particles_, grid_, constants_, dt, particles_.drho);
+  compute_density_rate(particles_, neighbours_, constants_, dt, particles_.drho);
   Particles& ps = particles_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) ps.rho[i] += dt * ps.drho[i];
 }
 
 void Simulation::evaluate_accelerations() {
-  if (constants_.wall_model == WallModel::Adami2012) {
-    extrapolate_walls_adami(particles_, grid_, constants_);
-  }
-  compute_fluid_rates(particles_, grid_, constants_, new_rates_);
+  compute_fluid_rates(particles_, neighbours_, constants_, new_rates_);
 }
 
 void Simulation::sort_fluid_by_cell() {

@@ -6,6 +6,7 @@
 #include "solver/scene/scene.h"
 #include "solver/sph/constants.h"
 #include "solver/sph/neighbour_grid.h"
+#include "solver/sph/neighbour_list.h"
 #include "solver/sph/setup.h"
 #include "solver/sph/stages.h"
 
@@ -32,7 +33,9 @@ class Simulation {
   const Setup& setup() const { return setup_; }
 
  private:
-  void find_neighbours();               // grid at the current positions (fluid re-sorted now and then)
+  // The grid and the step's neighbour list at the current positions (fluid re-sorted now and then).
+  void find_neighbours();
+  void build_neighbour_list();  // the grid and the list at the current positions
   void integrate_density(double dt);    // continuity (3) with the half-step velocity
   // True on every physics.density_filter_every_steps-th step (never when it is 0).
   bool density_filter_due() const {
@@ -52,6 +55,7 @@ class Simulation {
   Particles particles_;
   Constants constants_;
   NeighbourGrid grid_;
+  NeighbourList neighbours_;  // every pass of the step reads it
   Rates new_rates_;
   std::vector<double> filtered_rho_;  // scratch of the density filter
   double time_s_ = 0;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "solver/sph/constants.h"
-#include "solver/sph/neighbour_grid.h"
+#include "solver/sph/neighbour_list.h"
 #include "solver/sph/particles.h"
 #include "solver/sph/rigid_motion.h"
 
@@ -24,19 +24,14 @@ void move_walls(Particles& ps, const std::vector<RigidMotion>& bodies, const Dom
 // Pressure from density by the equation of state, eq. (4), for the fluid particles.
 void update_pressure(Particles& ps, const Constants& k);
 
-// Adami, Hu & Adams (2012), eqs. (22) and (27)-(28): wall pressure extrapolated from the fluid
-// with the hydrostatic and wall-acceleration correction, wall density from the inverse equation
-// of state, and the smoothed fluid velocity used for the no-slip condition.
-void extrapolate_walls_adami(Particles& ps, const NeighbourGrid& grid, const Constants& k);
-
 // Continuity (3) for every fluid particle at the mid-step separations r_ab - dt/2 v_ab, with the
 // (half-step) velocities the particles hold: the density rate of the midpoint rule.
-void compute_density_rate(const Particles& ps, const NeighbourGrid& grid, const Constants& k,
+void compute_density_rate(const Particles& ps, const NeighbourList& list, const Constants& k,
                           double dt, std::vector<double>& drho);
 
-// Momentum (6) for every fluid particle, with the walls of the chosen model.
-void compute_fluid_rates(const Particles& ps, const NeighbourGrid& grid, const Constants& k,
-                         Rates& out);
+// Momentum (6) for every fluid particle, with the walls of the chosen model (walls.h), after the
+// model's own work on the wall particles (the Adami extrapolation).
+void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out);
 
 // Shepard filter of the density, a zeroth-order density reinitialisation (Colagrossi & Landrini
 // 2003 use its first-order MLS form): rho_a = sum_b m_b W_ab / sum_b V_b W_ab over the fluid (a
@@ -44,7 +39,7 @@ void compute_fluid_rates(const Particles& ps, const NeighbourGrid& grid, const C
 // extrapolated one). Not in the paper: an option for coarse runs whose continuity density (3)
 // drifts with the particles' packing (docs/physics.md). `scratch` holds the new densities until
 // every particle has been filtered.
-void filter_density_shepard(Particles& ps, const NeighbourGrid& grid, const Constants& k,
+void filter_density_shepard(Particles& ps, const NeighbourList& list, const Constants& k,
                             std::vector<double>& scratch);
 
 // Not in the paper (wall.push_out): a fluid particle more than kPushOutBeyond_dp spacings behind
@@ -59,8 +54,7 @@ void filter_density_shepard(Particles& ps, const NeighbourGrid& grid, const Cons
 // plane of a nearest wall particle on the next disc while in the free space
 // (analysis::kInsideToleranceDp): the quarter spacing leaves it alone.
 constexpr double kPushOutBeyond_dp = 0.25;
-std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourGrid& grid, const Domain& domain,
-                                    double dp_m);
+std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourList& list, double dp_m);
 
 // Time step: eq. (7) with the acceleration criterion k sqrt(h / |a|max).
 double stable_time_step(const Particles& ps, const Constants& k);

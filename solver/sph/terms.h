@@ -9,15 +9,22 @@ namespace twinmix::sph {
 
 using Vec3 = Eigen::Vector3d;
 
-// Continuity, eq. (3): d rho_a / dt += m_b v_ab . grad_a W_ab
-inline double continuity(double m_b, const Vec3& v_ab, const Vec3& r_ab, double F) {
-  return m_b * F * v_ab.dot(r_ab);
+// Each term is written once, as a function of the pair's scalars over a number type T (double
+// here and in the tests, float in the vectorised pair loops of pair_loops.h); the Vec3 forms below
+// are the same functions applied to a pair held as vectors.
+
+// Continuity, eq. (3): d rho_a / dt += m_b v_ab . grad_a W_ab = m_b F (v_ab . r_ab)
+template <class T>
+T continuity_rate(T m_b, T F, T v_dot_r) {
+  return m_b * F * v_dot_r;
 }
 
-// Pressure gradient, first term of eq. (6): dv_a/dt += -m_b (P_b / rho_b^2 + P_a / rho_a^2) grad_a W_ab
-inline Vec3 pressure_acceleration(double m_b, double p_a, double rho_a, double p_b, double rho_b,
-                                  const Vec3& r_ab, double F) {
-  return -m_b * (p_b / (rho_b * rho_b) + p_a / (rho_a * rho_a)) * F * r_ab;
+// Pressure gradient, first term of eq. (6): dv_a/dt += -m_b (P_b / rho_b^2 + P_a / rho_a^2) grad_a W_ab,
+// as the coefficient of m_b F r_ab. The sum is commutative in a and b, so the pair's two
+// contributions are opposite to the bit for equal masses (momentum conserved in float).
+template <class T>
+T pressure_coefficient(T p_over_rho2_a, T p_over_rho2_b) {
+  return -(p_over_rho2_a + p_over_rho2_b);
 }
 
 // Viscous term of Cleary (1998), second term of eq. (6):
@@ -28,12 +35,31 @@ struct ViscosityCleary1998 {
   double xi;
   double eta2_m2;
 
+  // xi 4 mu_a mu_b / (mu_a + mu_b): the pair's constant factor.
+  double pair_factor(double mu_a, double mu_b) const {
+    return mu_a + mu_b > 0 ? xi * 4 * mu_a * mu_b / (mu_a + mu_b) : 0;
+  }
+  // The coefficient of m_b F r_ab, from the pair factor and 1 / (rho_a rho_b) (a product taken in
+  // either order gives the same bits).
+  template <class T>
+  static T coefficient(T pair_factor, T inv_rho_ab, T v_dot_r, T r2, T eta2) {
+    return pair_factor * inv_rho_ab * v_dot_r / (r2 + eta2);
+  }
+
   Vec3 acceleration(double m_b, double mu_a, double rho_a, double mu_b, double rho_b,
                     const Vec3& v_ab, const Vec3& r_ab, double r2, double F) const {
-    const double mu_ab = mu_a + mu_b > 0 ? 4 * mu_a * mu_b / (mu_a + mu_b) : 0;
-    return m_b * xi / (rho_a * rho_b) * mu_ab * v_ab.dot(r_ab) / (r2 + eta2_m2) * F * r_ab;
+    return m_b * F * coefficient(pair_factor(mu_a, mu_b), 1 / (rho_a * rho_b), v_ab.dot(r_ab), r2, eta2_m2) * r_ab;
   }
 };
+
+inline double continuity(double m_b, const Vec3& v_ab, const Vec3& r_ab, double F) {
+  return continuity_rate(m_b, F, v_ab.dot(r_ab));
+}
+
+inline Vec3 pressure_acceleration(double m_b, double p_a, double rho_a, double p_b, double rho_b,
+                                  const Vec3& r_ab, double F) {
+  return m_b * F * pressure_coefficient(p_a / (rho_a * rho_a), p_b / (rho_b * rho_b)) * r_ab;
+}
 
 // Normal repulsive boundary force of Monaghan, Kos & Issa (2003), per unit mass of fluid particle a
 // from boundary particle k with normal n_k: f = m_k / (m_a + m_k) Gamma(y) chi(x) n_k, where y is

@@ -1,36 +1,53 @@
-#include "solver/sph/stages.h"
+#include <Eigen/Dense>
+
+#include "solver/sph/walls.h"
 
 namespace twinmix::sph {
 
-void extrapolate_walls_adami(Particles& ps, const NeighbourGrid& grid, const Constants& k) {
+void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Constants& k) {
   const std::size_t nw = ps.n_wall();
-  const Vec3 g = k.body_force_m_s2;
-#pragma omp parallel for schedule(static)
-  for (std::size_t w = 0; w < nw; ++w) {
-    const std::size_t i = ps.n_fluid + w;
-    double sum_w = 0, sum_pw = 0;
-    Vec3 sum_rho_r_w = Vec3::Zero(), sum_v_w = Vec3::Zero();
-    grid.for_each_fluid_neighbour(ps, i, [&](std::size_t f, double dx, double dy, double dz, double r2) {
-      const double W = k.kernel.value(std::sqrt(r2));
-      sum_w += W;
-      sum_pw += ps.p[f] * W;
-      sum_rho_r_w += ps.rho[f] * W * Vec3(dx, dy, dz);  // r_wf = r_w - r_f
-      sum_v_w += W * Vec3(ps.vx[f], ps.vy[f], ps.vz[f]);
-    });
-    if (sum_w <= 0) {  // no fluid near: a neutral wall particle
-      ps.p[i] = 0;
-      ps.rho[i] = k.rho0_kg_m3;
-      ps.ux[w] = ps.svx[w], ps.uy[w] = ps.svy[w], ps.uz[w] = ps.svz[w];
-      continue;
+  const Eigen::Vector3d g = k.body_force_m_s2;
+  const MinimumImage mi(list.domain());
+#pragma omp parallel
+  {
+    PairBatch batch;
+#pragma omp for schedule(static)
+    for (std::size_t w = 0; w < nw; ++w) {
+      const std::size_t i = ps.n_fluid + w;
+      const IndexSpan nb = list.fluid_of(i);
+      load_separations(ps, i, nb, mi, batch);
+      load_field(ps.p, 0, nb, batch.p), load_field(ps.rho, 0, nb, batch.rho);
+      load_field(ps.vx, 0, nb, batch.vx), load_field(ps.vy, 0, nb, batch.vy);
+      load_field(ps.vz, 0, nb, batch.vz);
+      const WallSums sum = wall_extrapolation_pairs(batch, k.kernel);
+      if (sum.w <= 0) {  // no fluid near: a neutral wall particle
+        ps.p[i] = 0;
+        ps.rho[i] = k.rho0_kg_m3;
+        ps.ux[w] = ps.svx[w], ps.uy[w] = ps.svy[w], ps.uz[w] = ps.svz[w];
+        continue;
+      }
+      const Eigen::Vector3d a_w(ps.wax[w], ps.way[w], ps.waz[w]);
+      const Eigen::Vector3d rho_r_w(sum.rho_r_w[0], sum.rho_r_w[1], sum.rho_r_w[2]);  // r_wf = r_w - r_f
+      ps.p[i] = (sum.pw + (g - a_w).dot(rho_r_w)) / sum.w;  // eq. (27)
+      ps.rho[i] = k.eos.density(ps.p[i]);                   // eq. (28)
+      // eq. (22)-(23): ghost velocity 2 v_surface - u_extrapolated, so that the velocity
+      // interpolated across the surface is the surface's own.
+      ps.ux[w] = 2 * ps.svx[w] - sum.v_w[0] / sum.w;
+      ps.uy[w] = 2 * ps.svy[w] - sum.v_w[1] / sum.w;
+      ps.uz[w] = 2 * ps.svz[w] - sum.v_w[2] / sum.w;
     }
-    const Vec3 a_w(ps.wax[w], ps.way[w], ps.waz[w]);
-    ps.p[i] = (sum_pw + (g - a_w).dot(sum_rho_r_w)) / sum_w;  // eq. (27)
-    ps.rho[i] = k.eos.density(ps.p[i]);                       // eq. (28)
-    // eq. (22)-(23): ghost velocity 2 v_surface - u_extrapolated, so that the velocity interpolated
-    // across the surface is the surface's own.
-    const Vec3 ghost = 2 * Vec3(ps.svx[w], ps.svy[w], ps.svz[w]) - sum_v_w / sum_w;
-    ps.ux[w] = ghost.x(), ps.uy[w] = ghost.y(), ps.uz[w] = ghost.z();
   }
+}
+
+void WallsAdami2012::momentum(const Particles& ps, std::size_t a, IndexSpan walls,
+                              const PairFields& f, const MinimumImage& mi,
+                              const MomentumPairConstants& pc, const Constants&, PairBatch& batch,
+                              double acc[3]) {
+  load_separations(ps, a, walls, mi, batch);
+  load_velocity_differences(ps, a, walls, ps.ux, ps.uy, ps.uz, ps.n_fluid, batch);  // ghost velocity
+  load_field(f.mass, 0, walls, batch.m), load_field(f.p_over_rho2, 0, walls, batch.p2);
+  load_field(f.inv_rho, 0, walls, batch.ir);
+  momentum_pairs(batch, f.p_over_rho2[a], f.inv_rho[a], true, pc, acc);
 }
 
 }  // namespace twinmix::sph

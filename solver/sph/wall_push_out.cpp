@@ -3,15 +3,20 @@
 
 namespace twinmix::sph {
 
-std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourGrid& grid, const Domain& domain,
-                                    double dp_m) {
+std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourList& list, double dp_m) {
+  const Domain& domain = list.domain();
+  const MinimumImage mi(domain);
   std::size_t moved = 0;
   if (ps.n_wall() == 0) return moved;
   const double beyond_m = kPushOutBeyond_dp * dp_m;
 #pragma omp parallel for schedule(static) reduction(+ : moved)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
     const WallDepth behind = depth_behind_walls(ps, dp_m, [&](auto&& f) {
-      grid.for_each_wall_within_half_radius(ps, i, f);
+      for (std::uint32_t j : list.walls_of(i)) {
+        const double dx = mi(0, ps.x[i] - ps.x[j]), dy = mi(1, ps.y[i] - ps.y[j]),
+                     dz = mi(2, ps.z[i] - ps.z[j]);
+        f(std::size_t(j), dx, dy, dz, dx * dx + dy * dy + dz * dz);
+      }
     });
     const double depth_m = behind.depth_m;
     const std::size_t w = behind.wall;

@@ -55,8 +55,10 @@ sph::Particles filtered(const scene::Scene& sc, sph::Setup s) {
   const sph::Constants k = sph::derive_constants(sc, s);
   sph::NeighbourGrid grid;
   grid.build(s.particles, s.domain, k.kernel.support());
+  sph::NeighbourList list;
+  list.build(s.particles, grid, false);
   std::vector<double> scratch;
-  sph::filter_density_shepard(s.particles, grid, k, scratch);
+  sph::filter_density_shepard(s.particles, list, k, scratch);
   return s.particles;
 }
 

@@ -50,7 +50,9 @@ sph::Setup wall_and(const std::vector<std::array<double, 4>>& fluid) {
 std::size_t push(sph::Setup& s) {
   sph::NeighbourGrid grid;
   grid.build(s.particles, s.domain, 3 * kDp_m);
-  return sph::push_fluid_out_of_walls(s.particles, grid, s.domain, kDp_m);
+  sph::NeighbourList list;
+  list.build(s.particles, grid, false);
+  return sph::push_fluid_out_of_walls(s.particles, list, kDp_m);
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+#include "solver/sph/neighbour_list.h"
+
+namespace twinmix::sph {
+
+void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, bool with_walls) {
+  domain_ = grid.domain();
+  const std::size_t n = with_walls ? ps.size() : ps.n_fluid;
+  const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
+  if (blocks_.size() < n_blocks) blocks_.resize(n_blocks);
+  n_blocks_ = n_blocks;
+#pragma omp parallel
+  {
+  NeighbourGrid::Candidates fluid_candidates, wall_candidates;
+#pragma omp for schedule(dynamic, 1)
+  for (std::size_t b = 0; b < n_blocks; ++b) {
+    Block& block = blocks_[b];
+    const std::size_t first = b * kBlock, last = std::min(n, first + kBlock);
+    block.j.n = 0;
+    block.offset.resize(2 * (last - first) + 1);
+    block.offset[0] = 0;
+    for (std::size_t i = first; i < last; ++i) {
+      const std::size_t k = 2 * (i - first);
+      grid.append_fluid_neighbours(ps, i, fluid_candidates, block.j);
+      block.offset[k + 1] = static_cast<std::uint32_t>(block.j.n);
+      if (ps.is_fluid(i)) grid.append_wall_neighbours(ps, i, wall_candidates, block.j);
+      block.offset[k + 2] = static_cast<std::uint32_t>(block.j.n);
+    }
+  }
+  }
+}
+
+std::size_t NeighbourList::pairs() const {
+  std::size_t n = 0;
+  for (std::size_t b = 0; b < n_blocks_; ++b) n += blocks_[b].offset.back();
+  return n;
+}
+
+std::size_t NeighbourList::bytes() const {
+  std::size_t n = 0;
+  for (const Block& b : blocks_) n += 4 * (b.j.j.capacity() + b.offset.capacity());
+  return n;
+}
+
+}  // namespace twinmix::sph

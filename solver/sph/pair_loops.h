@@ -1,0 +1,76 @@
+// The pair sums of one particle as plain loops over arrays (no virtual call, no std::function), in
+// float over the particle's neighbours, accumulated in double: what the passes of fluid_rates.cpp,
+// continuity.cpp and wall_adami2012.cpp call for each particle. A loader fills a PairBatch from
+// the particle state (separations subtracted in double, as minimum images, then cast), a kernel
+// sums the batch with the terms of terms.h. The kernels are compiled for AVX2 + FMA
+// (x86-64-v3) and for the baseline, and the loader picks one at run time (docs/performance.md).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "solver/sph/domain.h"
+
+#include "solver/sph/kernel_cubic_spline.h"
+#include "solver/sph/terms.h"
+
+namespace twinmix::sph {
+
+// The neighbours of one particle, one float array per quantity; its arrays only grow.
+struct PairBatch {
+  std::vector<float> dx, dy, dz, r2;  // r_a - r_b and its square
+  std::vector<float> dvx, dvy, dvz;   // v_a - v_b (momentum: b's viscous velocity)
+  std::vector<float> m;               // m_b (a dummy wall particle: its mass at its density)
+  std::vector<float> p2, ir;          // P_b / rho_b^2, 1 / rho_b
+  std::vector<float> p, rho;          // P_b, rho_b (the wall extrapolation)
+  std::vector<float> vx, vy, vz;      // v_b (the wall extrapolation)
+  std::vector<float> tx, ty, tz;      // scratch: each pair's term, summed in double after
+  std::size_t n = 0;
+  void resize(std::size_t count);
+};
+
+// The neighbour scan of one run of cells: appends to `to` the order[k], k in [begin, end), other
+// than self whose float position (fx, fy, fz)[k] lies within sqrt(r2max) of (qx, qy, qz), in
+// order; returns how many. `to` has room for end - begin.
+std::size_t scan_candidates(const float* fx, const float* fy, const float* fz,
+                            const std::uint32_t* order, std::size_t begin, std::size_t end,
+                            float qx, float qy, float qz, float r2max, std::uint32_t self,
+                            std::uint32_t* to);
+
+// Loaders, over the n neighbours nb[0..n) of particle a.
+// r_a - r_b as minimum images, subtracted in double and cast, and its square (in float).
+void load_separations(const double* x, const double* y, const double* z, std::size_t a,
+                      const std::uint32_t* nb, std::size_t n, const MinimumImage& mi, PairBatch& out);
+// out[s] = va - v[nb[s] - offset] per component, subtracted in double and cast.
+void load_differences(const double* vx, const double* vy, const double* vz, std::size_t offset,
+                      const double va[3], const std::uint32_t* nb, std::size_t n, float* ox,
+                      float* oy, float* oz);
+// out[s] = field[nb[s] - offset].
+void load_field(const float* field, std::size_t offset, const std::uint32_t* nb, std::size_t n, float* out);
+void load_field(const double* field, std::size_t offset, const std::uint32_t* nb, std::size_t n, float* out);
+
+// The constants of the momentum kernel.
+struct MomentumPairConstants {
+  CubicSplineKernel kernel;
+  ViscosityCleary1998 viscosity;
+  float visc_pair_factor;  // xi 4 mu_a mu_b / (mu_a + mu_b)
+};
+
+// Pressure (if with_pressure) and Cleary viscosity, eq. (6), of a's batch: adds to acc[3].
+void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool with_pressure,
+                    const MomentumPairConstants& k, double acc[3]);
+
+// Continuity, eq. (3), of a's batch at the mid-step separations r_ab - half_dt v_ab, over the
+// pairs within the kernel's support at r_ab (the neighbour list may hold a few just beyond).
+double continuity_pairs(PairBatch& b, float half_dt, const CubicSplineKernel& kernel);
+
+// The kernel-weighted sums of the Adami extrapolation of a wall particle (Adami et al. 2012, eq.
+// 27 and 22): sum W, sum P W, sum rho W r_wf, sum W v_f, from the batch's dx..r2, p, rho and vx..vz
+// (p and vx..vz are overwritten).
+struct WallSums {
+  double w = 0, pw = 0, rho_r_w[3] = {0, 0, 0}, v_w[3] = {0, 0, 0};
+};
+WallSums wall_extrapolation_pairs(PairBatch& b, const CubicSplineKernel& kernel);
+
+}  // namespace twinmix::sph

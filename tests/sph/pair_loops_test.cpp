@@ -1,0 +1,198 @@
+// The step's pair loops (one neighbour list, float pair arithmetic, the wall model's hooks)
+// against a brute-force O(N^2) double sum of the same terms of terms.h, on a few hundred fluid
+// particles beside a rotating Adami wall and beside the paper's single layer.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "solver/scene/scene.h"
+#include "solver/sph/constants.h"
+#include "solver/sph/stages.h"
+#include "solver/sph/walls.h"
+
+using namespace twinmix;
+using sph::Vec3;
+
+namespace {
+
+constexpr double kDp = 1e-3, kRho0 = 1000;
+constexpr int kNx = 8, kNy = 6, kNz = 8;
+
+scene::Scene scene_with(const std::string& wall_model) {
+  const nlohmann::json user = {{"geometry", {{"element", "channel"}}},
+                               {"wall", {{"model", wall_model}}},
+                               {"fluid", {{"viscosity_pa_s", 0.05}}},
+                               {"resolution", {{"dp_mm", kDp * 1e3}}}};
+  const scene::Resolution r = scene::resolve(user);
+  EXPECT_TRUE(r.ok()) << scene::format_errors(r.errors);
+  return r.scene;
+}
+
+// Fluid on a jittered lattice above three layers of wall particles (y < 0), periodic in x and z;
+// the wall is one body rotating about the z axis through a point below it, mid-spin-up (so it
+// has velocity and acceleration). Random fluid velocities and densities.
+sph::Setup fluid_beside_a_rotating_wall() {
+  sph::Setup s;
+  s.domain.lo = {0, -4 * kDp, 0};
+  s.domain.hi = {kNx * kDp, 0, kNz * kDp};
+  s.domain.periodic = {true, false, true};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double m = kRho0 * kDp * kDp * kDp;
+  for (int k = 0; k < kNz; ++k)
+    for (int j = 0; j < kNy; ++j)
+      for (int i = 0; i < kNx; ++i) {
+        s.particles.add_fluid((i + 0.5 + 0.2 * u(rng)) * kDp, (j + 0.5 + 0.2 * u(rng)) * kDp,
+                              (k + 0.5 + 0.2 * u(rng)) * kDp, m, kRho0 * (1 + 0.01 * u(rng)));
+        const std::size_t a = s.particles.size() - 1;
+        s.particles.vx[a] = 0.05 * u(rng), s.particles.vy[a] = 0.05 * u(rng);
+        s.particles.vz[a] = 0.05 * u(rng);
+      }
+  for (int k = 0; k < kNz; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < kNx; ++i)
+        s.particles.add_wall((i + 0.5) * kDp, -(j + 0.5) * kDp, (k + 0.5) * kDp, 0, 1, 0, m, kRho0, 0,
+                             (j + 0.5) * kDp);
+  s.particles.finalise();
+  sph::RigidMotion body;
+  body.axis_point = Eigen::Vector3d(0.5 * kNx * kDp, -0.05, 0);
+  body.omega_rad_s = 2, body.spin_up_s = 1;
+  s.bodies.push_back(body);
+  s.body_force_m_s2 = Eigen::Vector3d(0, -9.81, 0);
+  s.max_speed_m_s = 0.1;
+  return s;
+}
+
+Vec3 separation(const sph::Particles& ps, const sph::Domain& d, std::size_t a, std::size_t b) {
+  return {d.wrap_delta(0, ps.x[a] - ps.x[b]), d.wrap_delta(1, ps.y[a] - ps.y[b]),
+          d.wrap_delta(2, ps.z[a] - ps.z[b])};
+}
+Vec3 velocity(const sph::Particles& ps, std::size_t i) { return {ps.vx[i], ps.vy[i], ps.vz[i]}; }
+
+struct Prepared {
+  sph::Setup setup;
+  sph::Constants k;
+};
+
+// The state the step's passes see: walls placed at t, pressure from density.
+Prepared prepared(const std::string& wall_model) {
+  sph::Setup s = fluid_beside_a_rotating_wall();
+  sph::Constants k = sph::derive_constants(scene_with(wall_model), s);
+  k.body_force_m_s2 = s.body_force_m_s2;
+  Prepared p{std::move(s), k};
+  sph::move_walls(p.setup.particles, p.setup.bodies, p.setup.domain, 0.4);
+  sph::update_pressure(p.setup.particles, p.k);
+  return p;
+}
+
+void expect_rates_match_brute_force(const std::string& wall_model) {
+  Prepared p = prepared(wall_model);
+  sph::Particles& ps = p.setup.particles;
+  const sph::Constants& k = p.k;
+  const bool adami = k.wall_model == sph::WallModel::Adami2012;
+  sph::NeighbourGrid grid;
+  grid.build(ps, p.setup.domain, k.kernel.support());
+  sph::NeighbourList list;
+  list.build(ps, grid, adami);
+
+  sph::Rates rates;
+  sph::compute_fluid_rates(ps, list, k, rates);  // after the Adami extrapolation of the walls
+  const double dt = 1e-5;
+  std::vector<double> drho;
+  sph::compute_density_rate(ps, list, k, dt, drho);  // with the walls' extrapolated density
+
+  const double R = k.kernel.support(), mu = k.mu_pa_s;
+  std::size_t wall_checked = 0;
+  if (adami) {  // eq. (27)-(28), (22)-(23) by brute force
+    for (std::size_t w = 0; w < ps.n_wall(); ++w) {
+      const std::size_t i = ps.n_fluid + w;
+      double sw = 0, spw = 0, scale = 0;
+      Vec3 srr = Vec3::Zero(), sv = Vec3::Zero();
+      const Vec3 g_minus_a = k.body_force_m_s2 - Vec3(ps.wax[w], ps.way[w], ps.waz[w]);
+      for (std::size_t f = 0; f < ps.n_fluid; ++f) {
+        const Vec3 r = separation(ps, p.setup.domain, i, f);
+        if (r.norm() >= R) continue;
+        const double W = k.kernel.value(r.norm());
+        sw += W, spw += ps.p[f] * W, srr += ps.rho[f] * W * r, sv += W * velocity(ps, f);
+        scale += W * (std::abs(ps.p[f]) + std::abs(g_minus_a.dot(ps.rho[f] * r)));
+      }
+      if (sw <= 0) continue;
+      ++wall_checked;
+      EXPECT_NEAR(ps.p[i], (spw + g_minus_a.dot(srr)) / sw, 1e-5 * scale / sw) << "wall " << w;
+      EXPECT_NEAR(ps.ux[w], 2 * ps.svx[w] - sv.x() / sw, 1e-5 * 0.1) << "wall " << w;
+    }
+    EXPECT_GT(wall_checked, std::size_t(kNx * kNz));
+  }
+
+  for (std::size_t a = 0; a < ps.n_fluid; ++a) {
+    double d = 0, d_scale = 0;
+    Vec3 acc = k.body_force_m_s2, acc_scale = Vec3::Zero();
+    for (std::size_t b = 0; b < ps.size(); ++b) {
+      if (b == a) continue;
+      const Vec3 r = separation(ps, p.setup.domain, a, b);
+      if (r.norm() >= R) continue;
+      const bool wall = !ps.is_fluid(b);
+      const std::size_t w = b - ps.n_fluid;
+      const double F = k.kernel.gradient_factor(r.norm());
+      const Vec3 v_ab = velocity(ps, a) - velocity(ps, b);
+      Vec3 term = Vec3::Zero();
+      if (!wall || adami) {
+        const double m_b = wall ? ps.mass[b] * ps.rho[b] / k.rho0_kg_m3 : ps.mass[b];
+        const Vec3 r_mid = r - dt / 2 * v_ab;
+        const double c = sph::continuity(m_b, v_ab, r_mid, k.kernel.gradient_factor(r_mid.norm()));
+        d += c, d_scale += std::abs(c);
+        const Vec3 u_ab = wall ? Vec3(velocity(ps, a) - Vec3(ps.ux[w], ps.uy[w], ps.uz[w])) : v_ab;
+        term = sph::pressure_acceleration(m_b, ps.p[a], ps.rho[a], ps.p[b], ps.rho[b], r, F) +
+               k.viscosity.acceleration(m_b, mu, ps.rho[a], mu, ps.rho[b], u_ab, r, r.squaredNorm(), F);
+      } else {
+        term = k.viscosity.acceleration(ps.mass[b], mu, ps.rho[a], mu, k.rho0_kg_m3, v_ab, r,
+                                        r.squaredNorm(), F) +
+               k.boundary_force.acceleration(ps.mass[a], ps.mass[b], r, Vec3(ps.nx[w], ps.ny[w], ps.nz[w]));
+      }
+      acc += term, acc_scale += term.cwiseAbs();
+    }
+    EXPECT_NEAR(drho[a], d, 1e-5 * d_scale) << "particle " << a;
+    EXPECT_NEAR(rates.ax[a], acc.x(), 1e-5 * acc_scale.x() + 1e-12) << "particle " << a;
+    EXPECT_NEAR(rates.ay[a], acc.y(), 1e-5 * acc_scale.y() + 1e-12) << "particle " << a;
+    EXPECT_NEAR(rates.az[a], acc.z(), 1e-5 * acc_scale.z() + 1e-12) << "particle " << a;
+  }
+}
+
+}  // namespace
+
+TEST(PairLoops, RatesMatchABruteForceSumBesideARotatingAdamiWall) {
+  expect_rates_match_brute_force("adami");
+}
+
+TEST(PairLoops, RatesMatchABruteForceSumBesideTheSingleLayerWall) {
+  expect_rates_match_brute_force("monaghan");
+}
+
+// The list holds every pair within the radius, each once, and (for the periodic image) the
+// pair's two halves agree.
+TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnce) {
+  Prepared p = prepared("adami");
+  const sph::Particles& ps = p.setup.particles;
+  const double R = p.k.kernel.support();
+  sph::NeighbourGrid grid;
+  grid.build(ps, p.setup.domain, R);
+  sph::NeighbourList list;
+  list.build(ps, grid, true);
+  for (std::size_t a = 0; a < ps.size(); ++a) {
+    std::vector<int> seen(ps.size(), 0);
+    for (std::uint32_t b : list.fluid_of(a)) ++seen[b];
+    if (ps.is_fluid(a)) for (std::uint32_t b : list.walls_of(a)) ++seen[b];
+    for (std::size_t b = 0; b < ps.size(); ++b) {
+      const bool counted = ps.is_fluid(a) || ps.is_fluid(b);
+      const double r = separation(ps, p.setup.domain, a, b).norm();
+      if (b == a || !counted) {
+        EXPECT_EQ(seen[b], 0) << a << " " << b;
+      } else if (r < R * (1 - 1e-6)) {
+        EXPECT_EQ(seen[b], 1) << a << " " << b << " r/R " << r / R;
+      } else if (r > R * (1 + 1e-4)) {
+        EXPECT_EQ(seen[b], 0) << a << " " << b << " r/R " << r / R;
+      }
+    }
+  }
+}
