@@ -101,8 +101,9 @@ class NeighbourGrid {
   std::array<std::int32_t, 3> cells() const { return n_; }
   const Domain& domain() const { return domain_; }
   double radius() const { return std::sqrt(radius2_); }
-  // Fluid particle indices in cell order.
+  // Fluid (wall) particle indices in cell order.
   const std::vector<std::uint32_t>& fluid_cell_order() const { return fluid_.order; }
+  const std::vector<std::uint32_t>& wall_cell_order() const { return wall_.order; }
 
  private:
   struct Segment {
@@ -182,11 +183,9 @@ class NeighbourGrid {
       }
       // The image shift moves the candidates instead of the particle.
       const float sx = float(rx - ps.x[i]), sy = float(ry - ps.y[i]), sz = float(rz - ps.z[i]);
-      for (std::size_t c = 0; c < count; ++c) {
-        const std::size_t k = std::size_t(begin) + c;
-        cache.x[at + c] = cells.fx[k] - sx, cache.y[at + c] = cells.fy[k] - sy;
-        cache.z[at + c] = cells.fz[k] - sz, cache.j[at + c] = cells.order[k];
-      }
+      copy_candidates(cells.fx.data(), cells.fy.data(), cells.fz.data(), cells.order.data(),
+                      std::size_t(begin), count, sx, sy, sz, cache.x.data() + at,
+                      cache.y.data() + at, cache.z.data() + at, cache.j.data() + at);
       cache.n += count;
     });
   }

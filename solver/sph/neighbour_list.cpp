@@ -4,28 +4,34 @@ namespace twinmix::sph {
 
 void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, bool with_walls) {
   domain_ = grid.domain();
+  const std::vector<std::uint32_t>& fluid = grid.fluid_cell_order();
+  const std::vector<std::uint32_t>& walls = grid.wall_cell_order();
   const std::size_t n = with_walls ? ps.size() : ps.n_fluid;
+  auto particle_at = [&](std::size_t r) { return r < fluid.size() ? fluid[r] : walls[r - fluid.size()]; };
+  rank_.resize(ps.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t r = 0; r < n; ++r) rank_[particle_at(r)] = static_cast<std::uint32_t>(r);
   const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
   if (blocks_.size() < n_blocks) blocks_.resize(n_blocks);
   n_blocks_ = n_blocks;
 #pragma omp parallel
   {
-  NeighbourGrid::Candidates fluid_candidates, wall_candidates;
+    NeighbourGrid::Candidates fluid_candidates, wall_candidates;
 #pragma omp for schedule(dynamic, 1)
-  for (std::size_t b = 0; b < n_blocks; ++b) {
-    Block& block = blocks_[b];
-    const std::size_t first = b * kBlock, last = std::min(n, first + kBlock);
-    block.j.n = 0;
-    block.offset.resize(2 * (last - first) + 1);
-    block.offset[0] = 0;
-    for (std::size_t i = first; i < last; ++i) {
-      const std::size_t k = 2 * (i - first);
-      grid.append_fluid_neighbours(ps, i, fluid_candidates, block.j);
-      block.offset[k + 1] = static_cast<std::uint32_t>(block.j.n);
-      if (ps.is_fluid(i)) grid.append_wall_neighbours(ps, i, wall_candidates, block.j);
-      block.offset[k + 2] = static_cast<std::uint32_t>(block.j.n);
+    for (std::size_t b = 0; b < n_blocks; ++b) {
+      Block& block = blocks_[b];
+      const std::size_t first = b * kBlock, last = std::min(n, first + kBlock);
+      block.j.n = 0;
+      block.offset.resize(2 * (last - first) + 1);
+      block.offset[0] = 0;
+      for (std::size_t r = first; r < last; ++r) {
+        const std::size_t i = particle_at(r), k = 2 * (r - first);
+        grid.append_fluid_neighbours(ps, i, fluid_candidates, block.j);
+        block.offset[k + 1] = static_cast<std::uint32_t>(block.j.n);
+        if (ps.is_fluid(i)) grid.append_wall_neighbours(ps, i, wall_candidates, block.j);
+        block.offset[k + 2] = static_cast<std::uint32_t>(block.j.n);
+      }
     }
-  }
   }
 }
 

@@ -4,10 +4,12 @@
 // threads. Only indices are stored (4 bytes a pair); each pass takes the separations from the
 // positions it sees.
 //
-// The particles are split into fixed blocks of kBlock, each with its own storage, so that the
-// blocks are built in parallel and the layout does not depend on the number of threads. For a
-// fluid particle the list holds its fluid neighbours, then its wall neighbours; for a wall
-// particle (built only when the wall model asks for it) its fluid neighbours.
+// The lists are built in the grid's cell order (fluid, then walls), so that the particles of a cell
+// share one gathering of their stencil's candidates, and stored in fixed blocks of kBlock
+// particles of that order, each with its own storage: the blocks are built in parallel and the
+// layout does not depend on the number of threads. For a fluid particle the list holds its fluid
+// neighbours, then its wall neighbours; for a wall particle (built only when the wall model asks
+// for it) its fluid neighbours.
 #pragma once
 
 #include <cstddef>
@@ -54,14 +56,16 @@ class NeighbourList {
     std::vector<std::uint32_t> offset;
   };
   IndexSpan span(std::size_t i, int part) const {
-    const Block& b = blocks_[i / kBlock];
-    const std::size_t k = 2 * (i % kBlock) + part;
+    const std::size_t r = rank_[i];
+    const Block& b = blocks_[r / kBlock];
+    const std::size_t k = 2 * (r % kBlock) + part;
     return {b.j.j.data() + b.offset[k], b.offset[k + 1] - b.offset[k]};
   }
 
   Domain domain_;
   std::vector<Block> blocks_;  // storage kept from build to build
   std::size_t n_blocks_ = 0;   // in use
+  std::vector<std::uint32_t> rank_;  // each particle's place in the build order
 };
 
 }  // namespace twinmix::sph

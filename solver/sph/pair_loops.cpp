@@ -44,6 +44,17 @@ std::size_t scan_candidates(const float* fx, const float* fy, const float* fz,
 }
 
 TWINMIX_PAIR_KERNEL
+void copy_candidates(const float* fx, const float* fy, const float* fz, const std::uint32_t* order,
+                     std::size_t first, std::size_t count, float sx, float sy, float sz,
+                     float* __restrict ox, float* __restrict oy, float* __restrict oz,
+                     std::uint32_t* __restrict oj) {
+  for (std::size_t c = 0; c < count; ++c) {
+    ox[c] = fx[first + c] - sx, oy[c] = fy[first + c] - sy, oz[c] = fz[first + c] - sz;
+    oj[c] = order[first + c];
+  }
+}
+
+TWINMIX_PAIR_KERNEL
 void load_separations(const double* x, const double* y, const double* z, std::size_t a,
                       const std::uint32_t* nb, std::size_t n, const MinimumImage& image, PairBatch& out) {
   out.resize(n);

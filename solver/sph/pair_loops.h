@@ -38,6 +38,13 @@ std::size_t scan_candidates(const float* fx, const float* fy, const float* fz,
                             float qx, float qy, float qz, float r2max, std::uint32_t self,
                             std::uint32_t* to);
 
+// Copies count candidates from (fx, fy, fz, order)[first..] to (ox, oy, oz, oj), the positions
+// moved by (sx, sy, sz) (to the periodic image a stencil sees).
+void copy_candidates(const float* fx, const float* fy, const float* fz, const std::uint32_t* order,
+                     std::size_t first, std::size_t count, float sx, float sy, float sz,
+                     float* __restrict ox, float* __restrict oy, float* __restrict oz,
+                     std::uint32_t* __restrict oj);
+
 // Loaders, over the n neighbours nb[0..n) of particle a.
 // r_a - r_b as minimum images, subtracted in double and cast, and its square (in float).
 void load_separations(const double* x, const double* y, const double* z, std::size_t a,
