@@ -51,14 +51,22 @@ double process_cpu_seconds() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-// Mean number of neighbours (fluid and wall) within the kernel support of a fluid particle.
+// Mean number of neighbours (fluid and wall) within the kernel support of a fluid particle, from
+// the step's own neighbour list (a second grid would add its memory to the peak measured).
 double neighbours_per_fluid_particle(const sph::Simulation& sim) {
   const sph::Particles& ps = sim.particles();
-  sph::NeighbourGrid grid;
-  grid.build(ps, sim.domain(), sim.constants().kernel.support());
+  const sph::NeighbourList& list = sim.neighbours();
+  const sph::MinimumImage mi(sim.domain());
+  const double R = sim.constants().kernel.support();
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-    grid.for_each_neighbour(ps, i, [&](std::size_t, double, double, double, double) { ++pairs; });
+    for (const sph::IndexSpan nb : {list.fluid_of(i), list.walls_of(i)}) {
+      for (std::uint32_t j : nb) {
+        const double dx = mi(0, ps.x[i] - ps.x[j]), dy = mi(1, ps.y[i] - ps.y[j]),
+                     dz = mi(2, ps.z[i] - ps.z[j]);
+        pairs += dx * dx + dy * dy + dz * dz < R * R;
+      }
+    }
   }
   return ps.n_fluid ? double(pairs) / double(ps.n_fluid) : 0;
 }
@@ -101,7 +109,10 @@ json measure(const BenchOptions& o, double dp_mm) {
           {"all_particle_steps_per_s", (n_fluid + n_wall) / step_s},
           // Pairs of the momentum pass (the continuity pass visits the same pairs once more).
           {"pair_interactions_per_s", n_fluid * neighbours / step_s},
-          {"time_step_s", sim.last_dt()}};
+          {"time_step_s", sim.last_dt()},
+          // The step's neighbour list: pairs stored (fluid and wall lists) and the bytes it holds.
+          {"neighbour_list_pairs", sim.neighbours().pairs()},
+          {"neighbour_list_bytes", sim.neighbours().bytes()}};
 }
 
 // Runs measure() in a child and adds its peak resident set.

@@ -6,25 +6,30 @@ namespace {
 
 template <class Walls>
 void density_rate_pass(const Particles& ps, const NeighbourList& list, const Constants& k,
-                       double dt, std::vector<double>& drho) {
+                       double dt, std::vector<double>& drho, PairFields& fields) {
   drho.resize(ps.n_fluid);
+  const std::size_t n = pair_particles<Walls>(ps);
+  fields.mass.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    fields.mass[i] = float(ps.is_fluid(i) ? ps.mass[i] : Walls::dummy_mass(ps, i, k));
+  }
   const MinimumImage mi(list.domain());
+  // Walls move with their rigid velocity (not the ghost one of the viscous term).
+  const PairSource source = pair_source(ps, ps.vx, ps.vy, ps.vz, 0, fields);
   const float half_dt = float(dt / 2);
 #pragma omp parallel
   {
     PairBatch batch;
 #pragma omp for schedule(static)
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
+      const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
       const IndexSpan fluid = list.fluid_of(a);
-      load_separations(ps, a, fluid, mi, batch);
-      load_velocity_differences(ps, a, fluid, ps.vx, ps.vy, ps.vz, 0, batch);
-      load_field(ps.mass, 0, fluid, batch.m);
+      load_continuity_pairs(source, a, va, fluid.begin(), fluid.size(), mi, batch);
       double sum = continuity_pairs(batch, half_dt, k.kernel);
       if constexpr (Walls::kDummyParticles) {
         const IndexSpan walls = list.walls_of(a);
-        load_separations(ps, a, walls, mi, batch);
-        load_velocity_differences(ps, a, walls, ps.vx, ps.vy, ps.vz, 0, batch);  // rigid velocity
-        for (std::size_t s = 0; s < walls.size(); ++s) batch.m[s] = float(Walls::dummy_mass(ps, walls[s], k));
+        load_continuity_pairs(source, a, va, walls.begin(), walls.size(), mi, batch);
         sum += continuity_pairs(batch, half_dt, k.kernel);
       }
       drho[a] = sum;
@@ -37,9 +42,9 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
 // Continuity (3) with every pair taken at its mid-step separation r_ab - dt/2 v_ab (the
 // velocities are the half-step ones), so that the density update is the midpoint rule.
 void compute_density_rate(const Particles& ps, const NeighbourList& list, const Constants& k,
-                          double dt, std::vector<double>& drho) {
+                          double dt, std::vector<double>& drho, PairFields& scratch) {
   with_wall_model(k.wall_model, [&](auto walls) {
-    density_rate_pass<decltype(walls)>(ps, list, k, dt, drho);
+    density_rate_pass<decltype(walls)>(ps, list, k, dt, drho, scratch);
   });
 }
 

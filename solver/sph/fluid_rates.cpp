@@ -4,10 +4,11 @@
 namespace twinmix::sph {
 namespace {
 
-// P / rho^2, 1 / rho and the pair mass of every particle, once per step instead of once per pair.
+// P / rho^2, 1 / rho and the pair mass of every particle that takes part, once per step instead
+// of once per pair.
 template <class Walls>
 void prepare_pair_fields(const Particles& ps, const Constants& k, PairFields& f) {
-  const std::size_t n = Walls::kDummyParticles ? ps.size() : ps.n_fluid;
+  const std::size_t n = pair_particles<Walls>(ps);
   f.p_over_rho2.resize(n), f.inv_rho.resize(n), f.mass.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -18,17 +19,6 @@ void prepare_pair_fields(const Particles& ps, const Constants& k, PairFields& f)
   }
 }
 
-// Momentum (6) of fluid particle a from its fluid neighbours.
-void fluid_momentum(const Particles& ps, std::size_t a, IndexSpan nb, const PairFields& f,
-                    const MinimumImage& mi, const MomentumPairConstants& pc, PairBatch& batch,
-                    double acc[3]) {
-  load_separations(ps, a, nb, mi, batch);
-  load_velocity_differences(ps, a, nb, ps.vx, ps.vy, ps.vz, 0, batch);
-  load_field(f.mass, 0, nb, batch.m), load_field(f.p_over_rho2, 0, nb, batch.p2);
-  load_field(f.inv_rho, 0, nb, batch.ir);
-  momentum_pairs(batch, f.p_over_rho2[a], f.inv_rho[a], true, pc, acc);
-}
-
 template <class Walls>
 void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out,
                    PairFields& fields) {
@@ -36,6 +26,7 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
   prepare_pair_fields<Walls>(ps, k, fields);
   out.resize(ps.n_fluid);
   const MinimumImage mi(list.domain());
+  const PairSource fluid = pair_source(ps, ps.vx, ps.vy, ps.vz, 0, fields);
   // 4 mu mu / (mu + mu) = 2 mu for a single fluid.
   const MomentumPairConstants pc{k.kernel, k.viscosity,
                                  float(k.viscosity.pair_factor(k.mu_pa_s, k.mu_pa_s))};
@@ -45,7 +36,10 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
 #pragma omp for schedule(static)
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
       double acc[3] = {k.body_force_m_s2.x(), k.body_force_m_s2.y(), k.body_force_m_s2.z()};
-      fluid_momentum(ps, a, list.fluid_of(a), fields, mi, pc, batch, acc);
+      const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
+      const IndexSpan nb = list.fluid_of(a);
+      load_momentum_pairs(fluid, a, va, nb.begin(), nb.size(), mi, batch);
+      momentum_pairs(batch, fields.p_over_rho2[a], fields.inv_rho[a], true, pc, acc);
       Walls::momentum(ps, a, list.walls_of(a), fields, mi, pc, k, batch, acc);
       out.ax[a] = acc[0], out.ay[a] = acc[1], out.az[a] = acc[2];
     }
@@ -54,10 +48,10 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
 
 }  // namespace
 
-void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out) {
-  PairFields fields;
+void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out,
+                         PairFields& scratch) {
   with_wall_model(k.wall_model, [&](auto walls) {
-    momentum_pass<decltype(walls)>(ps, list, k, out, fields);
+    momentum_pass<decltype(walls)>(ps, list, k, out, scratch);
   });
 }
 

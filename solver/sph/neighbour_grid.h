@@ -29,13 +29,19 @@ struct ParticlesSpreadTooFar : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A growing buffer of particle indices (its storage only grows), filled by NeighbourGrid::append_*.
+// A growing buffer of particle indices, filled by NeighbourGrid::append_*. Its storage only grows,
+// by a tenth at a time (a neighbour list's blocks keep theirs from step to step, so their size
+// settles near the largest they needed: the slack is memory, since the list is most of it).
 struct IndexBuffer {
   std::vector<std::uint32_t> j;
   std::size_t n = 0;
   // Room for `extra` more indices after the n held.
   std::uint32_t* room(std::size_t extra) {
-    if (n + extra > j.size()) j.resize(std::max(2 * j.size(), n + extra + 1024));
+    if (n + extra > j.size()) {
+      const std::size_t size = std::max(j.size() + j.size() / 10, n + extra + 256);
+      j.reserve(size);  // exactly: resize alone would double the capacity
+      j.resize(size);
+    }
     return j.data() + n;
   }
 };
@@ -44,6 +50,7 @@ class NeighbourGrid {
  public:
   static constexpr int kReach = 2;  // cells per radius: the stencil spans -2..2 cells per axis
   static constexpr double kFloatScanMargin = 1e-4;  // of the squared radius (append_*)
+  static constexpr std::size_t kScanSlice = 128;    // candidates scanned at a time (append_*)
   static constexpr std::int64_t kMaxCellsPerParticle = 64;
   static constexpr std::int64_t kMinCellCap = std::int64_t(1) << 24;  // 3 x 64 MiB of cell starts
 
@@ -165,11 +172,16 @@ class NeighbourGrid {
   void append(const SortedCells& cells, const Particles& ps, std::size_t i, Candidates& cache,
               IndexBuffer& out) const {
     if (cache.cell != cell_of_[i] || cache.build != build_count_) gather_candidates(cells, ps, i, cache);
-    std::uint32_t* to = out.room(cache.n);
-    out.n += scan_candidates(cache.x.data(), cache.y.data(), cache.z.data(), cache.j.data(), 0,
-                             cache.n, float(ps.x[i] - lo_[0]), float(ps.y[i] - lo_[1]),
-                             float(ps.z[i] - lo_[2]), float(radius2_ * (1 + kFloatScanMargin)),
-                             static_cast<std::uint32_t>(i), to);
+    const float qx = float(ps.x[i] - lo_[0]), qy = float(ps.y[i] - lo_[1]), qz = float(ps.z[i] - lo_[2]);
+    const float r2max = float(radius2_ * (1 + kFloatScanMargin));
+    // In slices, so that the list needs room for a slice beyond what it holds, not for every
+    // candidate.
+    for (std::size_t first = 0; first < cache.n; first += kScanSlice) {
+      const std::size_t last = std::min(cache.n, first + kScanSlice);
+      out.n += scan_candidates(cache.x.data(), cache.y.data(), cache.z.data(), cache.j.data(),
+                               first, last, qx, qy, qz, r2max, static_cast<std::uint32_t>(i),
+                               out.room(last - first));
+    }
   }
 
   void gather_candidates(const SortedCells& cells, const Particles& ps, std::size_t i,

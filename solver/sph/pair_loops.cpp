@@ -101,6 +101,38 @@ void load_field(const double* field, std::size_t offset, const std::uint32_t* nb
   for (std::size_t s = 0; s < n; ++s) out[s] = float(field[nb[s] - offset]);
 }
 
+namespace {
+// The loaders above, one array at a time: each loop vectorises on its own (fused into one loop
+// over all fields, GCC 12 vectorised none of it and the step took twice as long).
+template <bool kMomentum>
+inline void load_pairs(const PairSource& src, std::size_t a, const double va[3],
+                       const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                       PairBatch& out) {
+  load_separations(src.x, src.y, src.z, a, nb, n, mi, out);
+  load_differences(src.vx, src.vy, src.vz, src.v_offset, va, nb, n, out.dvx.data(),
+                   out.dvy.data(), out.dvz.data());
+  load_field(src.m, 0, nb, n, out.m.data());
+  if constexpr (kMomentum) {
+    load_field(src.p2, 0, nb, n, out.p2.data());
+    load_field(src.ir, 0, nb, n, out.ir.data());
+  }
+}
+}  // namespace
+
+TWINMIX_PAIR_KERNEL
+void load_continuity_pairs(const PairSource& src, std::size_t a, const double va[3],
+                           const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                           PairBatch& out) {
+  load_pairs<false>(src, a, va, nb, n, mi, out);
+}
+
+TWINMIX_PAIR_KERNEL
+void load_momentum_pairs(const PairSource& src, std::size_t a, const double va[3],
+                         const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                         PairBatch& out) {
+  load_pairs<true>(src, a, va, nb, n, mi, out);
+}
+
 // The sum of v[0..n) in double, in an order fixed by n alone: kLanes interleaved partial sums
 // (which vectorise without reassociating anything), then the tail, then the lanes in order.
 constexpr std::size_t kLanes = 8;

@@ -57,6 +57,23 @@ void load_differences(const double* vx, const double* vy, const double* vz, std:
 void load_field(const float* field, std::size_t offset, const std::uint32_t* nb, std::size_t n, float* out);
 void load_field(const double* field, std::size_t offset, const std::uint32_t* nb, std::size_t n, float* out);
 
+// What the fused loaders read of each neighbour b: positions, a velocity (b's entry at
+// b - v_offset: the ghost velocity of a wall particle lives in a wall-only array) and the float
+// pair fields (PairFields): mass, P / rho^2, 1 / rho.
+struct PairSource {
+  const double *x, *y, *z;
+  const double *vx, *vy, *vz;
+  std::size_t v_offset;
+  const float *m, *p2, *ir;
+};
+// dx..r2, dv (v_a - v_b) and m of every neighbour; and p2, ir for momentum.
+void load_continuity_pairs(const PairSource& src, std::size_t a, const double va[3],
+                           const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                           PairBatch& out);
+void load_momentum_pairs(const PairSource& src, std::size_t a, const double va[3],
+                         const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                         PairBatch& out);
+
 // The constants of the momentum kernel.
 struct MomentumPairConstants {
   CubicSplineKernel kernel;

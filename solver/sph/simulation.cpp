@@ -89,14 +89,14 @@ void Simulation::build_neighbour_list() {
 }
 
 void Simulation::integrate_density(double dt) {
-  compute_density_rate(particles_, neighbours_, constants_, dt, particles_.drho);
+  compute_density_rate(particles_, neighbours_, constants_, dt, particles_.drho, pair_fields_);
   Particles& ps = particles_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) ps.rho[i] += dt * ps.drho[i];
 }
 
 void Simulation::evaluate_accelerations() {
-  compute_fluid_rates(particles_, neighbours_, constants_, new_rates_);
+  compute_fluid_rates(particles_, neighbours_, constants_, new_rates_, pair_fields_);
 }
 
 void Simulation::sort_fluid_by_cell() {

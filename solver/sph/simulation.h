@@ -31,6 +31,7 @@ class Simulation {
   const Domain& domain() const { return setup_.domain; }
   const Constants& constants() const { return constants_; }
   const Setup& setup() const { return setup_; }
+  const NeighbourList& neighbours() const { return neighbours_; }
 
  private:
   // The grid and the step's neighbour list at the current positions (fluid re-sorted now and then).
@@ -57,6 +58,7 @@ class Simulation {
   NeighbourGrid grid_;
   NeighbourList neighbours_;  // every pass of the step reads it
   Rates new_rates_;
+  PairFields pair_fields_;  // scratch of the pair passes
   std::vector<double> filtered_rho_;  // scratch of the density filter
   double time_s_ = 0;
   double last_dt_ = 0;

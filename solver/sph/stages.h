@@ -10,6 +10,13 @@
 
 namespace twinmix::sph {
 
+// Per-particle float factors of the pair passes, prepared once per pass for the particles that
+// take part (fluid and, where the walls act as dummy particles, wall): the mass the pair terms
+// weigh the particle with, P / rho^2 and 1 / rho. Scratch that a simulation keeps.
+struct PairFields {
+  std::vector<float> mass, p_over_rho2, inv_rho;
+};
+
 // Accelerations of the fluid particles, written into the given arrays (size n_fluid).
 struct Rates {
   std::vector<double> ax, ay, az;
@@ -27,11 +34,21 @@ void update_pressure(Particles& ps, const Constants& k);
 // Continuity (3) for every fluid particle at the mid-step separations r_ab - dt/2 v_ab, with the
 // (half-step) velocities the particles hold: the density rate of the midpoint rule.
 void compute_density_rate(const Particles& ps, const NeighbourList& list, const Constants& k,
-                          double dt, std::vector<double>& drho);
+                          double dt, std::vector<double>& drho, PairFields& scratch);
+inline void compute_density_rate(const Particles& ps, const NeighbourList& list, const Constants& k,
+                                 double dt, std::vector<double>& drho) {
+  PairFields scratch;
+  compute_density_rate(ps, list, k, dt, drho, scratch);
+}
 
 // Momentum (6) for every fluid particle, with the walls of the chosen model (walls.h), after the
 // model's own work on the wall particles (the Adami extrapolation).
-void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out);
+void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out,
+                         PairFields& scratch);
+inline void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out) {
+  PairFields scratch;
+  compute_fluid_rates(ps, list, k, out, scratch);
+}
 
 // Shepard filter of the density, a zeroth-order density reinitialisation (Colagrossi & Landrini
 // 2003 use its first-order MLS form): rho_a = sum_b m_b W_ab / sum_b V_b W_ab over the fluid (a

@@ -43,10 +43,10 @@ void WallsAdami2012::momentum(const Particles& ps, std::size_t a, IndexSpan wall
                               const PairFields& f, const MinimumImage& mi,
                               const MomentumPairConstants& pc, const Constants&, PairBatch& batch,
                               double acc[3]) {
-  load_separations(ps, a, walls, mi, batch);
-  load_velocity_differences(ps, a, walls, ps.ux, ps.uy, ps.uz, ps.n_fluid, batch);  // ghost velocity
-  load_field(f.mass, 0, walls, batch.m), load_field(f.p_over_rho2, 0, walls, batch.p2);
-  load_field(f.inv_rho, 0, walls, batch.ir);
+  // Against the ghost velocity of each wall particle (a wall-only array).
+  const PairSource source = pair_source(ps, ps.ux, ps.uy, ps.uz, ps.n_fluid, f);
+  const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
+  load_momentum_pairs(source, a, va, walls.begin(), walls.size(), mi, batch);
   momentum_pairs(batch, f.p_over_rho2[a], f.inv_rho[a], true, pc, acc);
 }
 

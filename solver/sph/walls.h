@@ -9,15 +9,10 @@
 #include "solver/sph/neighbour_list.h"
 #include "solver/sph/pair_loops.h"
 #include "solver/sph/particles.h"
+#include "solver/sph/stages.h"
 
 namespace twinmix::sph {
 
-// Per-particle float factors of the momentum pass, prepared once per step for every particle
-// (fluid and, where the walls act as dummy particles, wall): P / rho^2, 1 / rho, and the mass
-// the pair terms weigh the particle with.
-struct PairFields {
-  std::vector<float> p_over_rho2, inv_rho, mass;
-};
 
 // Adami, Hu & Adams (2012): three layers of dummy particles whose pressure, density and no-slip
 // velocity are extrapolated from the fluid (eqs. 22-23, 27-28); in continuity and momentum they
@@ -49,6 +44,21 @@ struct WallsMonaghan2003 {
                        const MinimumImage& mi, const MomentumPairConstants& pc, const Constants& k,
                        PairBatch& batch, double acc[3]);
 };
+
+// The particles whose PairFields a pass needs: all (dummy walls are pair partners) or the fluid.
+template <class Walls>
+std::size_t pair_particles(const Particles& ps) {
+  return Walls::kDummyParticles ? ps.size() : ps.n_fluid;
+}
+
+// The sources of the fused loaders: positions, the given velocity arrays (entry b - v_offset),
+// and the pair fields.
+inline PairSource pair_source(const Particles& ps, const std::vector<double>& vx,
+                              const std::vector<double>& vy, const std::vector<double>& vz,
+                              std::size_t v_offset, const PairFields& f) {
+  return {ps.x.data(), ps.y.data(), ps.z.data(), vx.data(), vy.data(), vz.data(), v_offset,
+          f.mass.data(), f.p_over_rho2.data(), f.inv_rho.data()};
+}
 
 // Calls f(walls) with the wall model of the run as a value of its type.
 template <class F>
