@@ -13,7 +13,7 @@ target_link_libraries(twinmix_http_load PRIVATE twinmix_orchestrator)
 # CI runs every benchmark once at its smallest size and asserts only that it runs (label bench):
 # speed is measured by hand (docs/performance.md), never by a test.
 add_test(NAME bench_kernels_once
-         COMMAND twinmix_bench "--benchmark_filter=^BM_(NeighbourGrid|FluidRates|Step)/10(/|$)|^BM_[A-Za-z]+(Output|Step|Window|Finish|Write)/40(/|$)"
+         COMMAND twinmix_bench "--benchmark_filter=^BM_(NeighbourGrid|NeighbourList|FluidRates|Step)/10(/|$)|^BM_MomentumPairs|^BM_[A-Za-z]+(Output|Step|Window|Finish|Write)/40(/|$)"
                  --benchmark_min_time=0.001)
 add_test(NAME bench_command_once
          COMMAND twinmix bench --dp 4 --steps 1 --repeats 1 --threads 1)

@@ -1,13 +1,14 @@
 #include <cmath>
 
 #include "solver/sph/stages.h"
+#include "solver/sph/walls.h"
 
 namespace twinmix::sph {
+namespace {
 
-void filter_density_shepard(Particles& ps, const NeighbourList& list, const Constants& k,
-                            std::vector<double>& scratch) {
+template <class Walls>
+void filter(Particles& ps, const NeighbourList& list, const Constants& k, std::vector<double>& scratch) {
   scratch.resize(ps.n_fluid);
-  const bool adami = k.wall_model == WallModel::Adami2012;
   const double w0 = k.kernel.value(0);
   // Each neighbour's density referred to a's height in the hydrostatic field of the body force f:
   // rho_b + rho0 f . (x_a - x_b) / c^2 (the equation of state linearised at rho0).
@@ -26,7 +27,7 @@ void filter_density_shepard(Particles& ps, const NeighbourList& list, const Cons
       if (b < ps.n_fluid) {
         const double vol = ps.mass[b] / ps.rho[b];
         num += ps.mass[b] * w + vol * to_a * w, den += vol * w;
-      } else if (adami) {
+      } else if constexpr (Walls::kDummyParticles) {  // the paper's single layer takes no part
         const double vol = ps.mass[b] / k.rho0_kg_m3;
         num += vol * ps.rho[b] * w + vol * to_a * w, den += vol * w;
       }
@@ -37,6 +38,13 @@ void filter_density_shepard(Particles& ps, const NeighbourList& list, const Cons
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < ps.n_fluid; ++a) ps.rho[a] = scratch[a];
+}
+
+}  // namespace
+
+void filter_density_shepard(Particles& ps, const NeighbourList& list, const Constants& k,
+                            std::vector<double>& scratch) {
+  with_wall_model(k.wall_model, [&](auto walls) { filter<decltype(walls)>(ps, list, k, scratch); });
 }
 
 }  // namespace twinmix::sph

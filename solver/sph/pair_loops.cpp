@@ -54,10 +54,19 @@ void copy_candidates(const float* fx, const float* fy, const float* fz, const st
   }
 }
 
-TWINMIX_PAIR_KERNEL
-void load_separations(const double* x, const double* y, const double* z, std::size_t a,
-                      const std::uint32_t* nb, std::size_t n, const MinimumImage& image, PairBatch& out) {
-  out.resize(n);
+namespace {
+// One axis of r_a - r_b as a minimum image (MinimumImage, inlined), skipped where the axis is not
+// periodic.
+template <bool kPeriodic>
+inline double image_delta(double d, double period, double half) {
+  if constexpr (!kPeriodic) return d;
+  return d - period * (double(d > half) - double(d < -half));
+}
+
+template <bool kPx, bool kPy, bool kPz>
+inline void separations(const double* x, const double* y, const double* z, std::size_t a,
+                        const std::uint32_t* nb, std::size_t n, const MinimumImage& image,
+                        PairBatch& out) {
   const double px = image.period[0], py = image.period[1], pz = image.period[2];
   const double hx = image.half[0], hy = image.half[1], hz = image.half[2];
   float* dx = out.dx.data();
@@ -68,12 +77,29 @@ void load_separations(const double* x, const double* y, const double* z, std::si
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t b = nb[s];
-    const double ux = xa - x[b], uy = ya - y[b], uz = za - z[b];
-    const float ex = float(ux - px * (double(ux > hx) - double(ux < -hx)));  // MinimumImage, inlined
-    const float ey = float(uy - py * (double(uy > hy) - double(uy < -hy)));
-    const float ez = float(uz - pz * (double(uz > hz) - double(uz < -hz)));
+    const float ex = float(image_delta<kPx>(xa - x[b], px, hx));
+    const float ey = float(image_delta<kPy>(ya - y[b], py, hy));
+    const float ez = float(image_delta<kPz>(za - z[b], pz, hz));
     dx[s] = ex, dy[s] = ey, dz[s] = ez;
     r2[s] = ex * ex + ey * ey + ez * ez;
+  }
+}
+}  // namespace
+
+TWINMIX_PAIR_KERNEL
+void load_separations(const double* x, const double* y, const double* z, std::size_t a,
+                      const std::uint32_t* nb, std::size_t n, const MinimumImage& image, PairBatch& out) {
+  out.resize(n);
+  const int periodic = (image.period[0] > 0) | (image.period[1] > 0) << 1 | (image.period[2] > 0) << 2;
+  switch (periodic) {  // the loop for the box's periodic axes (the extruders: z only)
+    case 0: return separations<false, false, false>(x, y, z, a, nb, n, image, out);
+    case 1: return separations<true, false, false>(x, y, z, a, nb, n, image, out);
+    case 2: return separations<false, true, false>(x, y, z, a, nb, n, image, out);
+    case 3: return separations<true, true, false>(x, y, z, a, nb, n, image, out);
+    case 4: return separations<false, false, true>(x, y, z, a, nb, n, image, out);
+    case 5: return separations<true, false, true>(x, y, z, a, nb, n, image, out);
+    case 6: return separations<false, true, true>(x, y, z, a, nb, n, image, out);
+    default: return separations<true, true, true>(x, y, z, a, nb, n, image, out);
   }
 }
 

@@ -13,7 +13,6 @@
 
 namespace twinmix::sph {
 
-
 // Adami, Hu & Adams (2012): three layers of dummy particles whose pressure, density and no-slip
 // velocity are extrapolated from the fluid (eqs. 22-23, 27-28); in continuity and momentum they
 // are pairs like fluid ones, with their mass at their density, m_w rho_w / rho0.
