@@ -19,20 +19,20 @@ struct CostEstimate {
   std::string error;        // when the setup could not be built
 };
 
-// One core's seconds per step, per fluid particle (continuity and momentum passes, integration)
-// and per wall particle (placement, neighbour sort, the adami extrapolation), and per particle
-// for building the setup (geometry, sampling, layers): relative least squares over `twinmix bench
-// --threads 1` at dp 4 to 0.6 mm on the kneading block, 7k to 1.0M particles, on a quiet machine;
-// residuals within 4 % (docs/performance.md). The wall constant is small because the fit splits the cost that
-// grows with both counts; read the pair as a model, not as the cost of a wall particle.
-constexpr double kCoreSecondsPerFluidParticleStep = 4.7e-6;
-constexpr double kCoreSecondsPerWallParticleStep = 0.57e-6;
-constexpr double kCoreSecondsPerParticleSetup = 10e-6;
-// A step of a whole run costs more than the bench's bare step from rest: its outputs (error
-// indicators, mixing, sections, FTLE), the stability check every 50 steps, and a developed,
-// disordered flow. Measured on the same day, same machine, quiet: the fig09 kneading smoke run
-// took 27.4 ms per step against the bench's 24.6 ms at its dp (docs/performance.md).
-constexpr double kRunOverBenchStepCost = 1.11;
+// One core's seconds per step, per fluid particle (the list's fluid scan, continuity and momentum
+// passes, integration) and per wall particle (placement, the walls' fluid lists, the adami
+// extrapolation), and per particle for building the setup (geometry, sampling, layers): relative
+// least squares over `twinmix bench --threads 1` at dp 4 to 0.6 mm on the kneading block, 7k to
+// 1.0M particles (issue 19's step, 2026-12-21; residuals -10 % to +13 % on a noisy machine,
+// docs/performance.md). Read the pair as a model, not as the cost of a wall particle.
+constexpr double kCoreSecondsPerFluidParticleStep = 3.09e-6;
+constexpr double kCoreSecondsPerWallParticleStep = 0.96e-6;
+constexpr double kCoreSecondsPerParticleSetup = 14e-6;
+// A whole run's step against the bench's bare step from rest (its outputs, the stability check
+// every 50 steps, a developed flow). Measured back to back on 2026-12-21: the fig09 smoke runs
+// took 0.90-0.92 times the bench's step at their dp, within the machine's noise of 1; so 1
+// (it was 1.11 with the double step, whose outputs were the same: docs/performance.md).
+constexpr double kRunOverBenchStepCost = 1.0;
 
 // steps x (fluid and wall particle costs) x run overhead + setup, in seconds of one core.
 double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps);

@@ -59,9 +59,10 @@ TEST(SmokeStudies, Fig09ThePitchAndTheKneadingGapSweepsRunAndTheClaimsThatHoldHo
   // the right-handed screw conveys toward +z.
   EXPECT_TRUE(holds(report, "kneading_axial_dominant")) << verdict(report, "kneading_axial_dominant");
   EXPECT_TRUE(holds(report, "screws_convey_plus_z")) << verdict(report, "screws_convey_plus_z");
-  // Holds at this tier too (ratio 2.18 against the claim's 2 to 4.5, docs/trends.md), though not at
-  // the reduced tier (1.63): a regression pin on the smoke runs, not a reproduction of Figure 6c.
-  EXPECT_TRUE(holds(report, "kneading_speed_3x_screw")) << verdict(report, "kneading_speed_3x_screw");
+  // Not asserted: the peak-speed ratio (kneading_speed_3x_screw) sits inside its own noise at
+  // this tier. The kneading section's peak is one particle's speed; the same build gave ratios
+  // 1.93 and 2.70 (kneading 18.8 and 25.9 mm/s) for time.cfl 0.5 and 0.499, against the claim's
+  // 2 to 4.5 (docs/trends.md, "Smoke tier"). Its verdict is still decided above.
   // The kneading block's cross-channel mixing grows with the gap; its axial mixing barely changes.
   EXPECT_TRUE(holds(report, "gap_increases_kneading_cross"))
       << verdict(report, "gap_increases_kneading_cross");
