@@ -75,13 +75,6 @@ class NeighbourGrid {
     visit(fluid_, ps, i, f, radius2_);
   }
 
-  // The same, over the wall particles within half the radius only (the 3 x 3 x 3 cells around
-  // particle i): a fifth of the stencil, for a wall particle known to be near.
-  template <class F>
-  void for_each_wall_within_half_radius(const Particles& ps, std::size_t i, F&& f) const {
-    visit<1>(wall_, ps, i, f, radius2_ / 4);
-  }
-
   // The candidates of one cell's stencil, gathered once for all the particles of the cell: their
   // float positions relative to the grid's origin, moved to the image the stencil sees, and their
   // indices, in the order for_each_neighbour visits them. One per thread and kind of particle.

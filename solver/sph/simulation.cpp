@@ -1,10 +1,10 @@
 #include "solver/sph/simulation.h"
 
-#include "solver/sph/walls.h"
-
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+
+#include "solver/sph/walls.h"
 
 namespace twinmix::sph {
 
