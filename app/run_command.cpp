@@ -36,7 +36,8 @@ void print_jsonl(const run::Progress& p) {
 int run_command(const Args& args) {
   if (args.empty() || args[0].rfind("--", 0) == 0) {
     std::cerr << "usage: twinmix run SCENE.json --out DIR [--threads N] [--progress bar|jsonl]\n"
-                 "                   [--checkpoint-every-s WALL_S (default 600; 0 = none)]\n";
+                 "                   [--checkpoint-every-s WALL_S (default 600; 0 = none)]\n"
+                 "                   [--packing-cache DIR (packed starts shared between runs)]\n";
     return 2;
   }
   const std::string out_dir = flag_value(args, "--out", "");
@@ -66,6 +67,7 @@ int run_command(const Args& args) {
   options.out_dir = out_dir;
   options.checkpoint_every_s =
       number_flag(args, "--checkpoint-every-s", io::kDefaultCheckpointEveryS, 0, 1e9);
+  options.packing_cache_dir = flag_value(args, "--packing-cache", "");
   options.command = "twinmix run";
   for (const auto& a : args) options.command += " " + a;
   options.on_progress = progress == "jsonl" ? print_jsonl : print_bar;

@@ -35,7 +35,14 @@ struct LaunchRequest {
   int threads = 1;
   std::string study;  // the study it was claimed for ("name-id"): a cluster's job name
   double checkpoint_every_s = io::kDefaultCheckpointEveryS;  // twinmix run --checkpoint-every-s
+  std::filesystem::path packing_cache = {};  // twinmix run --packing-cache: shared by a store's runs
 };
+
+// The packed starts every run of a store shares (one per geometry and resolution), beside the
+// run directories.
+inline std::filesystem::path packing_cache_of(const std::filesystem::path& runs_root) {
+  return runs_root / "packing";
+}
 
 // Seconds as a command-line argument that reads back as the same double (shortest round trip).
 inline std::string seconds_text(double seconds) {

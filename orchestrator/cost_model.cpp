@@ -23,7 +23,10 @@ CostEstimate estimate_cost(const nlohmann::json& resolved_scene) {
     return out;
   }
   try {
-    sph::Setup setup = run::build_setup(resolution.scene);
+    // The packed start unrelaxed: its particle count and time step are the relaxed one's.
+    geometry::StartOptions unrelaxed;
+    unrelaxed.relax = false;
+    sph::Setup setup = run::build_setup(resolution.scene, unrelaxed);
     setup.particles.finalise();  // the per-kind arrays the time step reads (as Simulation does)
     const sph::Constants constants = sph::derive_constants(resolution.scene, setup);
     out.particles_fluid = setup.particles.n_fluid;

@@ -84,7 +84,7 @@ std::size_t LocalBackend::free_slots() const {
 }
 
 std::vector<std::string> LocalBackend::arguments(const LaunchRequest& r) const {
-  return {options_.executable.string(),
+  std::vector<std::string> args = {options_.executable.string(),
           "run",
           r.scene_file.string(),
           "--out",
@@ -95,6 +95,8 @@ std::vector<std::string> LocalBackend::arguments(const LaunchRequest& r) const {
           "jsonl",
           "--checkpoint-every-s",
           seconds_text(r.checkpoint_every_s)};
+  if (!r.packing_cache.empty()) args.insert(args.end(), {"--packing-cache", r.packing_cache.string()});
+  return args;
 }
 
 std::string LocalBackend::command_line(const LaunchRequest& request) const {

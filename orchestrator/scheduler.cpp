@@ -223,7 +223,8 @@ void Scheduler::launch_queued() {
                                 dir.log_file(claim->attempt),
                                 options_.threads_per_run,
                                 study_of(claim->run_id),
-                                options_.checkpoint_every_s};
+                                options_.checkpoint_every_s,
+                                packing_cache_of(runs_root_)};
     active->command = backend_->command_line(request);
     try {
       dir.prepare(claim->scene);

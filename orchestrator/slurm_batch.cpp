@@ -25,7 +25,8 @@ std::string task_command_line(const std::filesystem::path& executable, const Lau
   return "OMP_NUM_THREADS=" + threads_text(task) + " " + sh_quote(executable.string()) + " run " +
          sh_quote(task.scene_file.string()) + " --out " + sh_quote(task.run_dir.string()) +
          " --threads " + threads_text(task) + " --progress jsonl --checkpoint-every-s " +
-         seconds_text(task.checkpoint_every_s);
+         seconds_text(task.checkpoint_every_s) +
+         (task.packing_cache.empty() ? "" : " --packing-cache " + sh_quote(task.packing_cache.string()));
 }
 
 std::string array_batch_script(const std::filesystem::path& executable, const SlurmArray& array) {

@@ -8,7 +8,10 @@ jobs=$(nproc)
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTWINMIX_WERROR=ON
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
+# The tests' extruders share their packed starts across test processes (docs/physics.md, "The
+# packed start"): each geometry is packed once per build.
+TWINMIX_PACKING_CACHE="$PWD/build/packing-cache" \
+  ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
 
 if [ "${TWINMIX_SKIP_SANITIZERS:-0}" != 1 ]; then
   # No benchmarks (the pass is for the tests) and line tables only (-g1): the reports keep file
@@ -21,6 +24,7 @@ if [ "${TWINMIX_SKIP_SANITIZERS:-0}" != 1 ]; then
   # above; under the sanitizers they take several times as long and reach no code that the unit
   # tests below do not already exercise.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  TWINMIX_PACKING_CACHE="$PWD/build-asan/packing-cache" \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -LE "validation|e2e|slow" \
       -E "StudyCommand|ServeCommand|Conveying"
 fi

@@ -22,6 +22,9 @@ twinmix_solver_library(twinmix_io io twinmix_sph HDF5::HDF5)
 twinmix_solver_library(twinmix_run run twinmix_geometry twinmix_analysis twinmix_validation twinmix_io)
 add_dependencies(twinmix_run twinmix_build_info)
 target_include_directories(twinmix_run PUBLIC ${CMAKE_BINARY_DIR}/generated)
+# The packing cache keys its files by the build's commit (solver/geometry/packing_cache.cpp).
+add_dependencies(twinmix_geometry twinmix_build_info)
+target_include_directories(twinmix_geometry PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(twinmix_scene PUBLIC TWINMIX_MODEL_VERSION="${TWINMIX_MODEL_VERSION}")
 
 add_library(twinmix_solver INTERFACE)

@@ -18,7 +18,7 @@ endfunction()
 twinmix_test_binary(scene twinmix_scene)
 twinmix_test_binary(sph twinmix_sph twinmix_validation)
 twinmix_test_binary(validation twinmix_validation)
-twinmix_test_binary(geometry twinmix_geometry twinmix_io)
+twinmix_test_binary(geometry twinmix_geometry twinmix_io twinmix_analysis)
 twinmix_test_binary(analysis twinmix_analysis)
 twinmix_test_binary(orchestrator twinmix_orchestrator)
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/analysis/error_indicators.h"
 #include "solver/scene/scene.h"
 #include "solver/sph/simulation.h"
 
@@ -33,8 +34,11 @@ class Analysis {
 // then). Curves go to result["curves"] = {"t_s": [...], "volume_one": [...], "volume_two": [...]}.
 // out_dir: where analyses that write during the run (snapshots) put their files; when empty they
 // keep their data in memory until finish(). The error indicators are always included.
+// exact_depth: the geometry's exact depth behind the walls, which confirms the error indicators'
+// count of particles inside a solid (error_indicators.h).
 std::vector<std::unique_ptr<Analysis>> make_analyses(const scene::Scene& scene,
                                                       const sph::Simulation& sim,
-                                                      const std::string& out_dir = {});
+                                                      const std::string& out_dir = {},
+                                                      const ExactDepth& exact_depth = {});
 
 }  // namespace twinmix::analysis

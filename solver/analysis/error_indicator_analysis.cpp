@@ -15,8 +15,9 @@ nlohmann::json number_or_null(double v) {
 
 }  // namespace
 
-ErrorIndicatorAnalysis::ErrorIndicatorAnalysis(const sph::Simulation& sim)
-    : mass0_kg_(fluid_mass(sim.particles())),
+ErrorIndicatorAnalysis::ErrorIndicatorAnalysis(const sph::Simulation& sim, ExactDepth exact_depth)
+    : exact_depth_(std::move(exact_depth)),
+      mass0_kg_(fluid_mass(sim.particles())),
       volume0_m3_(fluid_volume(sim.particles())),
       fluid0_(sim.particles().n_fluid) {}
 
@@ -28,7 +29,8 @@ void ErrorIndicatorAnalysis::at_output(const sph::Simulation& sim) {
   const double dv = std::abs(fluid_volume(ps) / volume0_m3_ - 1);
   if (std::isfinite(dv)) max_volume_change_ = std::max(max_volume_change_, dv);
   if (count_non_finite(ps) > 0) return;  // the neighbour grid needs finite positions
-  const SolidPenetration p = count_fluid_in_solids(ps, sim.domain(), sim.constants().dp_m);
+  const SolidPenetration p =
+      count_fluid_in_solids(ps, sim.domain(), sim.constants().dp_m, exact_depth_, sim.time());
   last_inside_ = p.inside, last_escaped_ = p.escaped;
   max_inside_ = std::max(max_inside_, p.inside), max_escaped_ = std::max(max_escaped_, p.escaped);
 }
@@ -53,8 +55,12 @@ void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, nlohmann::json& 
       {"last_checked_s", last_output_s_},
       {"non_finite_particles", count_non_finite(ps)},
       {"inside_solid_test",
-       "nearest wall particle within dp, fluid behind its tangent plane by more "
-       "than 0.25 dp; escaped: more than dp outside the wall box along a non-periodic axis"}};
+       exact_depth_ ? "nearest wall particle within dp, fluid behind its tangent plane by more "
+                      "than 0.25 dp, confirmed by the exact geometry; escaped: more than dp "
+                      "outside the wall box along a non-periodic axis"
+                    : "nearest wall particle within dp, fluid behind its tangent plane by more "
+                      "than 0.25 dp; escaped: more than dp outside the wall box along a "
+                      "non-periodic axis"}};
 }
 
 nlohmann::json ErrorIndicatorAnalysis::state() const {

@@ -8,7 +8,7 @@ namespace twinmix::analysis {
 
 class ErrorIndicatorAnalysis : public Analysis {
  public:
-  explicit ErrorIndicatorAnalysis(const sph::Simulation& sim);
+  explicit ErrorIndicatorAnalysis(const sph::Simulation& sim, ExactDepth exact_depth = {});
   void at_output(const sph::Simulation& sim) override;
   void finish(const sph::Simulation& sim, nlohmann::json& result,
               const std::string& out_dir) override;
@@ -16,6 +16,7 @@ class ErrorIndicatorAnalysis : public Analysis {
   void restore(const nlohmann::json& state) override;
 
  private:
+  ExactDepth exact_depth_;
   double mass0_kg_, volume0_m3_;
   std::size_t fluid0_;
   double max_density_deviation_ = 0;

@@ -53,7 +53,7 @@ bool WallPenetration::escaped(std::size_t i) const {
 }
 
 SolidPenetration count_fluid_in_solids(const sph::Particles& ps, const sph::Domain& domain,
-                                       double dp_m) {
+                                       double dp_m, const ExactDepth& exact_depth, double t_s) {
   SolidPenetration out;
   if (ps.n_wall() == 0) return out;
   const WallPenetration test(ps, domain, dp_m);
@@ -61,7 +61,8 @@ SolidPenetration count_fluid_in_solids(const sph::Particles& ps, const sph::Doma
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
     escaped[i] = test.escaped(i);
-    inside[i] = test.inside(test.depth_behind_surface_m(i));
+    inside[i] = test.inside(test.depth_behind_surface_m(i)) &&
+                (!exact_depth || test.inside(exact_depth({ps.x[i], ps.y[i], ps.z[i]}, t_s)));
   }
   for (std::size_t i = 0; i < ps.n_fluid; ++i) out.inside += inside[i], out.escaped += escaped[i];
   return out;

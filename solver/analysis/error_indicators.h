@@ -2,6 +2,9 @@
 // density, whether mass and volume are conserved, and whether fluid has got into a solid.
 #pragma once
 
+#include <Eigen/Dense>
+#include <functional>
+
 #include <array>
 #include <cstddef>
 
@@ -63,8 +66,17 @@ struct SolidPenetration {
   std::size_t escaped = 0;
 };
 
+// The exact depth of a point behind the walls at time t (minus the signed distance), where the
+// scene's geometry provides one (the extruders; run::run_scene passes ExtruderGeometry's).
+using ExactDepth = std::function<double(const Eigen::Vector3d& p, double t_s)>;
+
+// The fluid particles inside a solid by WallPenetration; with exact_depth, each one it flags is
+// confirmed by the exact depth at time t (the wall particles' tangent planes put particles in a
+// clearance narrower than dp, or beside a flight's tip, a spacing and more behind a surface they
+// are in front of: measured on the packed start, docs/physics.md).
 SolidPenetration count_fluid_in_solids(const sph::Particles& ps, const sph::Domain& domain,
-                                       double dp_m);
+                                       double dp_m, const ExactDepth& exact_depth = {},
+                                       double t_s = 0);
 
 // Fluid particles with a non-finite position, velocity or density.
 std::size_t count_non_finite(const sph::Particles& ps);

@@ -19,10 +19,11 @@ bool is_extruder(const std::string& element) {
 
 std::vector<std::unique_ptr<Analysis>> make_analyses(const scene::Scene& scene,
                                                      const sph::Simulation& sim,
-                                                     const std::string& out_dir) {
+                                                     const std::string& out_dir,
+                                                     const ExactDepth& exact_depth) {
   const nlohmann::json& a = scene.analysis;
   std::vector<std::unique_ptr<Analysis>> list;
-  list.push_back(std::make_unique<ErrorIndicatorAnalysis>(sim));
+  list.push_back(std::make_unique<ErrorIndicatorAnalysis>(sim, exact_depth));
 
   MixingAnalysis* mixing = nullptr;
   if (is_extruder(scene.geometry.element) && a.value("mixing", true)) {

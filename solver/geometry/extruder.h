@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "solver/geometry/extruder_particles.h"
 #include "solver/scene/scene.h"
 #include "solver/sph/setup.h"
 
@@ -22,7 +23,7 @@ std::vector<scene::Error> check_extruder(const scene::Scene& scene);
 // impeller's length. Full fill: no gravity, V = omega R_t, density rho0 (1 + overdensity).
 // Partial fill: the lowest part of the free space, gravity along -y, V = 0.5 m/s, free surface.
 // Throws std::invalid_argument for a scene check_extruder refuses.
-sph::Setup build_extruder(const scene::Scene& scene);
+sph::Setup build_extruder(const scene::Scene& scene, const StartOptions& start = {});
 
 // The figures of `twinmix geometry --json`: closed-form and measured geometry, particle counts,
 // fill, wall spacing (docs/geometry.md lists the keys).

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "solver/geometry/extruder.h"
 #include "solver/geometry/fill_level.h"
+#include "solver/geometry/packing_cache.h"
+#include "solver/geometry/particle_packing.h"
 #include "solver/geometry/point_hash.h"
 #include "solver/geometry/sweep_distance.h"
 #include "solver/geometry/wall_layers.h"
@@ -160,9 +164,10 @@ std::vector<WallPoint> impeller_layer(const Impeller& imp, LayerCurves& curves, 
   return settle_layer(candidates, depth, dp, L, sd);
 }
 
-// Lattice sites (spacing dp across, L / round(L / dp) along z) in the free space, at least dp/2
-// from every wall at t = 0.
-std::vector<Eigen::Vector3d> fluid_lattice(const ExtruderGeometry& g, double dp, double dz) {
+// Lattice sites (spacing dp across, L / round(L / dp) along z) in the free space, at least
+// `clearance` from every wall at t = 0 (and strictly inside it for 0).
+std::vector<Eigen::Vector3d> fluid_lattice(const ExtruderGeometry& g, double dp, double dz,
+                                           double clearance) {
   const double L = g.length_m(), R = g.barrel().bore_radius_m(), half_c = g.centre_distance_m() / 2;
   const int nz = static_cast<int>(std::lround(L / dz));
   const long i0 = static_cast<long>(std::floor((-half_c - R) / dp));
@@ -170,22 +175,79 @@ std::vector<Eigen::Vector3d> fluid_lattice(const ExtruderGeometry& g, double dp,
   const long j0 = static_cast<long>(std::floor(-R / dp)), j1 = static_cast<long>(std::ceil(R / dp));
   const long columns = (i1 - i0 + 1) * (j1 - j0 + 1);
   std::vector<std::vector<Eigen::Vector3d>> per_column(columns);
-  const double clearance = dp / 2;
+  const auto clear = [clearance](double sd) { return clearance > 0 ? sd >= clearance : sd > 0; };
+  const double cap = std::max(clearance, dp);
 #pragma omp parallel for schedule(dynamic, 8)
   for (long c = 0; c < columns; ++c) {
     const double x = (i0 + c / (j1 - j0 + 1) + 0.5) * dp, y = (j0 + c % (j1 - j0 + 1) + 0.5) * dp;
-    if (g.barrel().signed_distance(Vec2(x, y)) < clearance) continue;
+    if (!clear(g.barrel().signed_distance(Vec2(x, y)))) continue;
     for (int k = 0; k < nz; ++k) {
       const Eigen::Vector3d p(x, y, (k + 0.5) * dz);
       bool free = true;
-      for (int b = 0; b < 2 && free; ++b)
-        free = g.impeller(b).signed_distance(p, 0, clearance) >= clearance;
+      for (int b = 0; b < 2 && free; ++b) free = clear(g.impeller(b).signed_distance(p, 0, cap));
       if (free) per_column[c].push_back(p);
     }
   }
   std::vector<Eigen::Vector3d> sites;
   for (const auto& col : per_column) sites.insert(sites.end(), col.begin(), col.end());
   return sites;
+}
+
+// The packings this process computed or read, by key.
+class PackingMemo {
+ public:
+  std::optional<std::vector<Eigen::Vector3d>> find(const std::string& key) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    auto it = packings_.find(key);
+    if (it == packings_.end()) return std::nullopt;
+    return it->second;
+  }
+  void keep(const std::string& key, const std::vector<Eigen::Vector3d>& positions) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    packings_.emplace(key, positions);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::vector<Eigen::Vector3d>> packings_;
+};
+PackingMemo& packing_memo() {
+  static PackingMemo memo;
+  return memo;
+}
+
+// The packed start: every lattice site inside the free space (so that the particles hold its
+// whole volume), relaxed against the walls at t = 0 (particle_packing.h), or a cached result.
+std::vector<Eigen::Vector3d> packed_sites(const scene::Scene& scene, const ExtruderGeometry& g,
+                                          const sph::Setup& s, const std::vector<WallPoint>& walls,
+                                          double dp, double dz, const StartOptions& start,
+                                          ExtruderParticles& out) {
+  std::vector<Eigen::Vector3d> sites = fluid_lattice(g, dp, dz, 0);
+  if (!start.relax) return sites;
+  const std::string key = packing_key(scene);
+  auto cached = packing_memo().find(key);
+  if (!cached) cached = load_packing(start.packing_cache_dir, key);
+  if (cached && cached->size() == sites.size()) {
+    out.packing_from_cache = true;
+    packing_memo().keep(key, *cached);
+    store_packing(start.packing_cache_dir, key, *cached);  // where only this process had it
+    return std::move(*cached);
+  }
+  sph::Particles ps;
+  for (const Eigen::Vector3d& p : sites) ps.add_fluid(p.x(), p.y(), p.z(), 0, 1);
+  for (const WallPoint& w : walls) {
+    ps.add_wall(w.position.x(), w.position.y(), w.position.z(), w.normal.x(), w.normal.y(),
+                w.normal.z(), 0, 1, 0, 0);
+  }
+  ps.finalise();
+  const auto sd = [&g, dp](const Eigen::Vector3d& p) { return g.signed_distance(p, 0, 2 * dp); };
+  out.packing = pack_fluid(ps, s.domain, scene.resolution.h_over_dp * dp, dp, dp * dp * dz,
+                           dp * dp * dp, sd);
+  std::vector<Eigen::Vector3d> packed(ps.n_fluid);
+  for (std::size_t a = 0; a < ps.n_fluid; ++a) packed[a] = {ps.x[a], ps.y[a], ps.z[a]};
+  packing_memo().keep(key, packed);
+  store_packing(start.packing_cache_dir, key, packed);
+  return packed;
 }
 
 void add_warnings(const scene::Scene& scene, const ExtruderGeometry& g, sph::Setup& setup) {
@@ -235,7 +297,7 @@ double free_fall_speed_m_s(double gravity_m_s2, double depth_m) {
   return std::sqrt(2 * gravity_m_s2 * std::max(0.0, depth_m));
 }
 
-ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
+ExtruderParticles build_extruder_particles(const scene::Scene& scene, const StartOptions& start) {
   const auto errors = check_extruder(scene);
   if (!errors.empty()) throw std::invalid_argument(scene::format_errors(errors));
   const ExtruderGeometry g(scene);
@@ -284,13 +346,17 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
 
   const double dz = L / std::max(1L, std::lround(L / dp));
   out.dz_m = dz;
-  std::vector<Eigen::Vector3d> sites = fluid_lattice(g, dp, dz);
+  std::vector<WallPoint> all_walls;
+  for (const Layered& layer : walls) all_walls.insert(all_walls.end(), layer.points.begin(), layer.points.end());
+  const std::vector<Eigen::Vector3d> sites =
+      scene.resolution.packed_start ? packed_sites(scene, g, s, all_walls, dp, dz, start, out)
+                                    : fluid_lattice(g, dp, dz, dp / 2);
   out.full_lattice_count = sites.size();
   const sph::EquationOfStateCole eos = sph::derive_constants(scene, s).eos;
   for (const Eigen::Vector3d& p : sites) {
     if (!(p.y() < out.fill_level_m)) continue;
     // Full: the paper's initial over-density; partial: at rest under gravity (hydrostatic).
-    const double rho = partial ? eos.density(rho0 * gravity * (out.fill_level_m - p.y()))
+    const double rho = partial ? eos.hydrostatic_density(gravity * (out.fill_level_m - p.y()))
                                : rho0 * (1 + scene.fluid.initial_overdensity);
     s.particles.add_fluid(p.x(), p.y(), p.z(), rho * dp * dp * dz, rho);
   }
@@ -310,8 +376,8 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene) {
   return out;
 }
 
-sph::Setup build_extruder(const scene::Scene& scene) {
-  return std::move(build_extruder_particles(scene).setup);
+sph::Setup build_extruder(const scene::Scene& scene, const StartOptions& start) {
+  return std::move(build_extruder_particles(scene, start).setup);
 }
 
 }  // namespace twinmix::geometry

@@ -3,9 +3,13 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "solver/geometry/extruder_geometry.h"
+#include "solver/geometry/packing_cache.h"
+#include "solver/geometry/particle_packing.h"
 #include "solver/scene/scene.h"
 #include "solver/sph/setup.h"
 
@@ -22,6 +26,14 @@ constexpr double kPromisedCompression = 0.01;
 // c = 10 V the hydrostatic compression g H / c^2 is then at most 0.5 % (docs/physics.md).
 double free_fall_speed_m_s(double gravity_m_s2, double depth_m);
 
+// How a packed start (resolution.packed_start) is obtained: read from, or stored in,
+// packing_cache_dir ("" = none; a process also keeps the packings it computed); relax = false
+// gives its particles unrelaxed (the same count and time step: for estimates that need no more).
+struct StartOptions {
+  std::string packing_cache_dir = environment_packing_cache();
+  bool relax = true;
+};
+
 struct ExtruderParticles {
   sph::Setup setup;
   double dp_m = 0;              // the particle spacing across z
@@ -31,10 +43,12 @@ struct ExtruderParticles {
   double fill_level_m;                     // y of the free surface; +infinity for a full fill
   std::size_t full_lattice_count = 0;      // fluid lattice sites in the whole free space
   double fill_fraction_achieved = 1;       // fluid particles / full_lattice_count
+  std::optional<PackingReport> packing;    // the packed start, when computed (not cached)
+  bool packing_from_cache = false;
 };
 
 // Builds the particles of a scene that passed check_extruder (build_extruder keeps the setup).
-ExtruderParticles build_extruder_particles(const scene::Scene& scene);
+ExtruderParticles build_extruder_particles(const scene::Scene& scene, const StartOptions& start = {});
 
 // geometry_report for particles already built from the scene.
 nlohmann::json geometry_report(const scene::Scene& scene, const ExtruderParticles& particles);

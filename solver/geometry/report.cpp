@@ -62,6 +62,27 @@ json geometry_report(const scene::Scene& scene, const ExtruderParticles& ep) {
   const WallSpacing spacing = wall_spacing(ep, dp);
   const sph::Constants constants = sph::derive_constants(scene, ep.setup);
   const bool partial = scene.fluid.fill_fraction < 1;
+  // The start's kernel sums, over the particles farther than 2h below a free surface.
+  const double h = scene.resolution.h_over_dp * dp;
+  const std::vector<double> all_sums = kernel_sums(ps, ep.setup.domain, h, dp * dp * ep.dz_m, dp * dp * dp);
+  std::vector<double> sums;
+  for (std::size_t a = 0; a < ps.n_fluid; ++a) {
+    if (!partial || ps.y[a] < ep.fill_level_m - 2 * h) sums.push_back(all_sums[a]);
+  }
+  const auto spread_json = [](const KernelSumSpread& s) {
+    return json{{"min", s.min}, {"p01", s.p01}, {"median", s.median}, {"p99", s.p99}, {"max", s.max}};
+  };
+  json packing = nullptr;
+  if (ep.packing) {
+    packing = {{"iterations", ep.packing->iterations},
+               {"seconds", ep.packing->seconds},
+               {"final_rms_move_dp", ep.packing->final_rms_move_dp},
+               {"inside_solid", ep.packing->inside_solid},
+               {"kernel_sum_before", spread_json(ep.packing->before)},
+               {"kernel_sum_after", spread_json(ep.packing->after)}};
+  } else if (ep.packing_from_cache) {
+    packing = {{"from_cache", true}};
+  }
   return {
       {"element", scene.geometry.element},
       {"tip_radius_mm", profile.tip_radius_m() / kMm},
@@ -94,9 +115,13 @@ json geometry_report(const scene::Scene& scene, const ExtruderParticles& ep) {
         {"left_impeller", by_body[kLeftImpellerBody]},
         {"right_impeller", by_body[kRightImpellerBody]}}},
       {"lattice_sites_free_space", ep.full_lattice_count},
-      // The lattice's cells (dp^2 dz each) cover this much of the free volume: the sites keep
-      // dp/2 from the walls, so about dp/2 along the walls is left to the initial over-density.
+      // The particles' cells (dp^2 dz each) cover this much of the free volume: the lattice
+      // keeps dp/2 from the walls, so about dp/2 along the walls is left to the initial
+      // over-density; the packed start fills the whole free space.
       {"lattice_volume_fraction", ep.full_lattice_count * dp * dp * ep.dz_m / free_volume_m3(g)},
+      {"packed_start", scene.resolution.packed_start},
+      {"packing", packing},
+      {"kernel_sum_at_start", spread_json(spread_of(sums))},
       {"fill_fraction_requested", scene.fluid.fill_fraction},
       {"fill_fraction_achieved", ep.fill_fraction_achieved},
       {"fill_level_mm", partial ? json(ep.fill_level_m / kMm) : json(nullptr)},

@@ -47,11 +47,11 @@ scene::Resolution validate_scene(const json& user) {
   return r;
 }
 
-sph::Setup build_setup(const scene::Scene& scene) {
+sph::Setup build_setup(const scene::Scene& scene, const geometry::StartOptions& start) {
   const std::string& element = scene.geometry.element;
   if (element == "channel") return validation::build_channel(scene);
   if (element == "annulus") return validation::build_annulus(scene);
-  return geometry::build_extruder(scene);
+  return geometry::build_extruder(scene, start);
 }
 
 json run_scene(const scene::Scene& scene, const Options& options) {
@@ -64,7 +64,9 @@ json run_scene(const scene::Scene& scene, const Options& options) {
   const std::string checkpoint_path =
       options.out_dir.empty() ? "" : options.out_dir + "/" + io::kCheckpointFile;
   try {
-    sph::Setup setup = build_setup(scene);
+    geometry::StartOptions start;
+    if (!options.packing_cache_dir.empty()) start.packing_cache_dir = options.packing_cache_dir;
+    sph::Setup setup = build_setup(scene, start);
     result["warnings"] = setup.warnings;
     sph::Simulation sim(scene, std::move(setup));
     result["particles"] = {{"fluid", sim.particles().n_fluid}, {"wall", sim.particles().n_wall()}};
@@ -72,7 +74,16 @@ json run_scene(const scene::Scene& scene, const Options& options) {
                            {"sound_speed_m_s", sim.constants().c_m_s},
                            {"max_speed_m_s", sim.constants().max_speed_m_s},
                            {"viscosity_xi", sim.constants().viscosity.xi}};
-    auto analyses = analysis::make_analyses(scene, sim, options.out_dir);
+    // The exact geometry decides what the wall particles flag as inside a solid (extruders).
+    std::optional<geometry::ExtruderGeometry> extruder;
+    ExactDepth exact_depth;
+    if (!is_validation_geometry(scene.geometry.element)) {
+      extruder.emplace(scene);
+      exact_depth = [&extruder](const Eigen::Vector3d& p, double t_s) {
+        return -extruder->signed_distance(p, t_s);
+      };
+    }
+    auto analyses = analysis::make_analyses(scene, sim, options.out_dir, exact_depth);
     RunCheckpoints checkpoints(checkpoint_path, options.checkpoint_every_s, scene);
     std::size_t next_output = 1;
     if (auto resumed = checkpoints.resume(sim, analyses, result["warnings"])) {
@@ -84,6 +95,7 @@ json run_scene(const scene::Scene& scene, const Options& options) {
     const double end_s = scene.time.end_s, every_s = scene.time.output_every_s;
     const double t_begin_s = sim.time();
     std::optional<Instability> instability;
+
     while (sim.time() < end_s) {
       const double t_output = std::min(next_output * every_s, end_s);
       try {
@@ -94,7 +106,7 @@ json run_scene(const scene::Scene& scene, const Options& options) {
       }
       const bool at_output = sim.time() >= t_output;
       if (at_output || sim.steps() % kStabilityCheckEverySteps == 0) {
-        instability = check_stability(sim, scene.stability);
+        instability = check_stability(sim, scene.stability, exact_depth);
         if (instability) break;
       }
       if (at_output) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "solver/geometry/extruder_particles.h"
 #include "solver/scene/scene.h"
 #include "solver/sph/setup.h"
 
@@ -15,8 +16,9 @@ namespace twinmix::run {
 // (periodicity, radii). The single entry point for validating a scene.
 scene::Resolution validate_scene(const nlohmann::json& user);
 
-// Builds the particles of a resolved scene (extruder or validation geometry).
-sph::Setup build_setup(const scene::Scene& scene);
+// Builds the particles of a resolved scene (extruder or validation geometry), an extruder's packed
+// start as `start` says (geometry/extruder_particles.h).
+sph::Setup build_setup(const scene::Scene& scene, const geometry::StartOptions& start = {});
 
 struct Progress {
   double t_s = 0;
@@ -33,6 +35,9 @@ struct Options {
   // Wall seconds between checkpoints (out_dir/checkpoint.h5); 0 = write none. A valid checkpoint
   // found in out_dir (same resolved scene, same build) is resumed whatever this is.
   double checkpoint_every_s = 0;
+  // Where packed starts are cached (geometry/packing_cache.h); "" = TWINMIX_PACKING_CACHE, or
+  // packed every time when that is unset too.
+  std::string packing_cache_dir;
 };
 
 

@@ -15,7 +15,8 @@ nlohmann::json Instability::to_json() const {
 }
 
 std::optional<Instability> check_stability(const sph::Simulation& sim,
-                                           const scene::StabilityParams& bounds) {
+                                           const scene::StabilityParams& bounds,
+                                           const ExactDepth& exact_depth) {
   const sph::Particles& ps = sim.particles();
   const double rho0 = sim.constants().rho0_kg_m3, c = sim.constants().c_m_s;
   const double dp = sim.constants().dp_m;
@@ -28,12 +29,17 @@ std::optional<Instability> check_stability(const sph::Simulation& sim,
     return std::isfinite(ps.x[i] + ps.y[i] + ps.z[i] + speed(i) + ps.rho[i]);
   };
   const auto deviation = [&](std::size_t i) { return std::abs(ps.rho[i] / rho0 - 1); };
+  const auto depth = [&](std::size_t i) {
+    const double screened = walls.depth_behind_surface_m(i);
+    if (screened <= max_depth || !exact_depth) return screened;
+    return exact_depth(Eigen::Vector3d(ps.x[i], ps.y[i], ps.z[i]), sim.time());
+  };
   std::size_t first = std::numeric_limits<std::size_t>::max();
 #pragma omp parallel for schedule(static) reduction(min : first)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
     // Cheap tests first; the wall test (a search of the walls within dp) only where they pass.
     if (!finite(i) || deviation(i) > bounds.max_density_deviation || speed(i) > c ||
-        walls.escaped(i) || walls.depth_behind_surface_m(i) > max_depth) {
+        walls.escaped(i) || depth(i) > max_depth) {
       first = std::min(first, i);
     }
   }
@@ -49,7 +55,7 @@ std::optional<Instability> check_stability(const sph::Simulation& sim,
   } else if (walls.escaped(i)) {
     what << "fluid particle escaped: more than dp outside the walls";
   } else {
-    what << "fluid particle inside a solid: " << walls.depth_behind_surface_m(i) / dp
+    what << "fluid particle inside a solid: " << depth(i) / dp
          << " dp behind the wall surface exceeds " << bounds.max_wall_penetration_dp << " dp";
   }
   return Instability{sim.time(), sim.steps(), ps.id[i], ps.x[i], ps.y[i], ps.z[i], what.str()};

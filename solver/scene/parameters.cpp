@@ -166,6 +166,12 @@ std::vector<Parameter> declare() {
              bind(re, &R::dp_mm)),
       number("resolution.h_over_dp", 1.5, 1.0, 3.0, "", "Smoothing length h / dp; support is 2h",
              bind(re, &R::h_over_dp)),
+      boolean("resolution.packed_start", true,
+              "Extruders: the fluid fills the whole free space and is relaxed against the walls "
+              "before t = 0, so that every kernel sum is near 1 (cached per geometry and "
+              "resolution); false = the lattice that keeps dp/2 from every wall "
+              "(docs/physics.md, \"The packed start\")",
+              bind(re, &R::packed_start)),
 
       choice("wall.model", "adami", {"adami", "monaghan"},
              "adami: multi-layer dummy particles with pressure extrapolation and no-slip (Adami, "
@@ -201,6 +207,12 @@ std::vector<Parameter> declare() {
               "fluid and the dummy wall particles; 0 = none, the paper's continuity eq. (3) alone "
               "(a departure from the paper, for coarse runs; docs/physics.md)",
               bind(ph, &P::density_filter_every_steps)),
+      number("physics.density_diffusion_delta", 0.1, 0, 1, "",
+             "delta of the density diffusion term of the continuity equation (Molteni & "
+             "Colagrossi 2009, with the hydrostatic correction of Fourtakas et al. 2019); 0 = "
+             "none, the paper's continuity eq. (3) alone (a departure from the paper; "
+             "docs/physics.md)",
+             bind(ph, &P::density_diffusion_delta)),
 
       number("stability.max_density_deviation", 0.1, 1e-4, 10, "",
              "A run stops as unstable when any |rho / rho0 - 1| exceeds this (ten times the 1 % "

@@ -60,6 +60,7 @@ struct DriveParams {
 struct ResolutionParams {
   double dp_mm{};
   double h_over_dp{};
+  bool packed_start{};  // extruders: the fluid relaxed against the walls before t = 0
 };
 
 struct WallParams {
@@ -84,6 +85,7 @@ struct PhysicsParams {
   double viscosity_xi{};   // xi of eq. (6)
   double eta2_over_h2{};   // eta^2 / h^2 of eq. (6)
   int density_filter_every_steps{};  // Shepard filter of the density every N steps; 0 = none
+  double density_diffusion_delta{};  // delta of the density diffusion (D1); 0 = none
 };
 
 struct Scene {

@@ -3,6 +3,19 @@
 #include "solver/sph/viscosity_xi.h"
 
 namespace twinmix::sph {
+namespace {
+// rho0 f / c^2 along the axes that are not periodic: along a periodic axis no pressure gradient
+// can balance a body force (a driven channel), so the fluid at rest has none.
+Eigen::Vector3d hydrostatic_density_gradient(double rho0, const Eigen::Vector3d& f, double c,
+                                             const Domain& domain) {
+  if (f.isZero()) return Eigen::Vector3d::Zero();  // also where no c is set (a bare test setup)
+  Eigen::Vector3d g = rho0 * f / (c * c);
+  for (int d = 0; d < 3; ++d) {
+    if (domain.periodic[d]) g[d] = 0;
+  }
+  return g;
+}
+}  // namespace
 
 Constants derive_constants(const scene::Scene& scene, const Setup& setup) {
   constexpr double kMm = 1e-3;
@@ -26,9 +39,11 @@ Constants derive_constants(const scene::Scene& scene, const Setup& setup) {
       scene.time.cfl,
       scene.time.force_cfl,
       setup.body_force_m_s2,
+      hydrostatic_density_gradient(rho0, setup.body_force_m_s2, c, setup.domain),
       scene.wall.model == "monaghan" ? WallModel::Monaghan2003 : WallModel::Adami2012,
       scene.physics.density_filter_every_steps,
       scene.wall.push_out,
+      DensityDiffusionMolteni2009{scene.physics.density_diffusion_delta},
       CubicSplineKernel(h),
       EquationOfStateCole{rho0, c},
       ViscosityCleary1998{xi, scene.physics.eta2_over_h2 * h * h},

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 
 #include "solver/scene/scene.h"
+#include "solver/sph/density_diffusion.h"
 #include "solver/sph/equation_of_state_cole.h"
 #include "solver/sph/kernel_cubic_spline.h"
 #include "solver/sph/setup.h"
@@ -23,9 +24,14 @@ struct Constants {
   double cfl;
   double force_cfl;
   Eigen::Vector3d body_force_m_s2;
+  // rho0 f / c^2: the density gradient of the fluid at rest under the body force f (the equation
+  // of state linearised at rho0), zero along periodic axes; for the Shepard filter and the
+  // density diffusion.
+  Eigen::Vector3d hydrostatic_density_gradient_kg_m4;
   WallModel wall_model;
   int density_filter_every_steps;  // Shepard filter of the density every N steps; 0 = none
   bool wall_push_out;              // push_fluid_out_of_walls() every step
+  DensityDiffusionMolteni2009 density_diffusion;
   CubicSplineKernel kernel;
   EquationOfStateCole eos;
   ViscosityCleary1998 viscosity;

@@ -12,9 +12,7 @@ void filter(Particles& ps, const NeighbourList& list, const Constants& k, std::v
   const double w0 = k.kernel.value(0);
   // Each neighbour's density referred to a's height in the hydrostatic field of the body force f:
   // rho_b + rho0 f . (x_a - x_b) / c^2 (the equation of state linearised at rho0).
-  const Eigen::Vector3d hydrostatic =
-      k.body_force_m_s2.isZero() ? Eigen::Vector3d::Zero()
-                                 : Eigen::Vector3d(k.rho0_kg_m3 * k.body_force_m_s2 / (k.c_m_s * k.c_m_s));
+  const Eigen::Vector3d hydrostatic = k.hydrostatic_density_gradient_kg_m4;
   const MinimumImage mi(list.domain());
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < ps.n_fluid; ++a) {

@@ -17,7 +17,7 @@ void PairBatch::resize(std::size_t count) {
   n = count;
   if (dx.size() >= count) return;
   const std::size_t c = std::max<std::size_t>(2 * count, 256);
-  for (auto* v : {&dx, &dy, &dz, &r2, &dvx, &dvy, &dvz, &m, &p2, &ir, &p, &rho, &vx, &vy, &vz, &tx, &ty, &tz}) v->resize(c);
+  for (auto* v : {&dx, &dy, &dz, &r2, &dvx, &dvy, &dvz, &m, &p2, &ir, &p, &rho, &drho, &hs, &vx, &vy, &vz, &tx, &ty, &tz}) v->resize(c);
 }
 
 TWINMIX_PAIR_KERNEL
@@ -143,13 +143,25 @@ inline void load_pairs(const PairSource& src, std::size_t a, const double va[3],
     load_field(src.ir, 0, nb, n, out.ir.data());
   }
 }
+
+inline void load_density_differences(const double* rho, std::size_t a, const std::uint32_t* nb,
+                                     std::size_t n, float* out) {
+  const double rho_a = rho[a];
+#pragma omp simd
+  for (std::size_t s = 0; s < n; ++s) out[s] = float(rho_a - rho[nb[s]]);
+}
 }  // namespace
 
 TWINMIX_PAIR_KERNEL
 void load_continuity_pairs(const PairSource& src, std::size_t a, const double va[3],
                            const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                           PairBatch& out) {
+                           bool with_diffusion, PairBatch& out) {
   load_pairs<false>(src, a, va, nb, n, mi, out);
+  if (with_diffusion) {
+    load_field(src.ir, 0, nb, n, out.ir.data());
+    load_field(src.hs, 0, nb, n, out.hs.data());
+    load_density_differences(src.rho, a, nb, n, out.drho.data());
+  }
 }
 
 TWINMIX_PAIR_KERNEL
@@ -207,8 +219,10 @@ void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool wit
   acc[0] += lane_sum(tx, n), acc[1] += lane_sum(ty, n), acc[2] += lane_sum(tz, n);
 }
 
-TWINMIX_PAIR_KERNEL
-double continuity_pairs(PairBatch& b, float half_dt, const CubicSplineKernel& kernel) {
+namespace {
+template <bool kDiffusion>
+inline double continuity_loop(PairBatch& b, float half_dt, const CubicSplineKernel& kernel,
+                              const DiffusionPairConstants& d, float hs_a) {
   const std::size_t n = b.n;
   const float* dx = b.dx.data();
   const float* dy = b.dy.data();
@@ -218,17 +232,33 @@ double continuity_pairs(PairBatch& b, float half_dt, const CubicSplineKernel& ke
   const float* dvz = b.dvz.data();
   const float* m = b.m.data();
   const float* r2 = b.r2.data();
+  const float* ir = b.ir.data();
+  const float* drho = b.drho.data();
+  const float* hs = b.hs.data();
   float* t = b.tx.data();
   const float h = float(kernel.h()), scale = float(kernel.gradient_scale());
   const float support2 = float(kernel.support() * kernel.support());
+  const float gx = d.hydrostatic[0], gy = d.hydrostatic[1], gz = d.hydrostatic[2];
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
     const float rx = dx[s] - half_dt * dvx[s], ry = dy[s] - half_dt * dvy[s], rz = dz[s] - half_dt * dvz[s];
     const float F = cubic_spline_gradient_factor(std::sqrt(rx * rx + ry * ry + rz * rz), h, scale);
-    const float rate = continuity_rate<float>(m[s], F, dvx[s] * rx + dvy[s] * ry + dvz[s] * rz);
+    float rate = continuity_rate<float>(m[s], F, dvx[s] * rx + dvy[s] * ry + dvz[s] * rz);
+    if constexpr (kDiffusion) {
+      const float rho_h = (gx * rx + gy * ry + gz * rz) * (0.5f * (hs_a + hs[s]));
+      rate += DensityDiffusionMolteni2009::rate<float>(d.pair_factor, m[s] * ir[s], drho[s], rho_h, F);
+    }
     t[s] = r2[s] < support2 ? rate : 0.0f;  // the pairs within the support now, as the list's
   }
   return lane_sum(t, n);
+}
+}  // namespace
+
+TWINMIX_PAIR_KERNEL
+double continuity_pairs(PairBatch& b, float half_dt, const CubicSplineKernel& kernel,
+                        const DiffusionPairConstants& diffusion, float hs_a) {
+  if (diffusion.pair_factor > 0) return continuity_loop<true>(b, half_dt, kernel, diffusion, hs_a);
+  return continuity_loop<false>(b, half_dt, kernel, diffusion, hs_a);
 }
 
 TWINMIX_PAIR_KERNEL

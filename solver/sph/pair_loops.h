@@ -12,6 +12,7 @@
 
 #include "solver/sph/domain.h"
 
+#include "solver/sph/density_diffusion.h"
 #include "solver/sph/kernel_cubic_spline.h"
 #include "solver/sph/terms.h"
 
@@ -24,6 +25,7 @@ struct PairBatch {
   std::vector<float> m;               // m_b (a dummy wall particle: its mass at its density)
   std::vector<float> p2, ir;          // P_b / rho_b^2, 1 / rho_b
   std::vector<float> p, rho;          // P_b, rho_b (the wall extrapolation)
+  std::vector<float> drho, hs;        // rho_a - rho_b and s_b (the density diffusion)
   std::vector<float> vx, vy, vz;      // v_b (the wall extrapolation)
   std::vector<float> tx, ty, tz;      // scratch: each pair's term, summed in double after
   std::size_t n = 0;
@@ -64,12 +66,14 @@ struct PairSource {
   const double *x, *y, *z;
   const double *vx, *vy, *vz;
   std::size_t v_offset;
-  const float *m, *p2, *ir;
+  const double* rho;
+  const float *m, *p2, *ir, *hs;
 };
-// dx..r2, dv (v_a - v_b) and m of every neighbour; and p2, ir for momentum.
+// dx..r2, dv (v_a - v_b) and m of every neighbour; with_diffusion: also ir, hs and drho
+// (rho_a - rho_b, subtracted in double); for momentum: p2 and ir.
 void load_continuity_pairs(const PairSource& src, std::size_t a, const double va[3],
                            const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                           PairBatch& out);
+                           bool with_diffusion, PairBatch& out);
 void load_momentum_pairs(const PairSource& src, std::size_t a, const double va[3],
                          const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
                          PairBatch& out);
@@ -85,9 +89,17 @@ struct MomentumPairConstants {
 void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool with_pressure,
                     const MomentumPairConstants& k, double acc[3]);
 
-// Continuity, eq. (3), of a's batch at the mid-step separations r_ab - half_dt v_ab, over the
-// pairs within the kernel's support at r_ab (the neighbour list may hold a few just beyond).
-double continuity_pairs(PairBatch& b, float half_dt, const CubicSplineKernel& kernel);
+// The constants of the density diffusion (D1) in the continuity kernel; pair_factor 0 = none.
+struct DiffusionPairConstants {
+  float pair_factor = 0;               // 2 delta h c
+  float hydrostatic[3] = {0, 0, 0};    // rho0 f / c^2
+};
+
+// Continuity, eq. (3), with the density diffusion (D1) if diffusion.pair_factor > 0 (hs_a: s_a),
+// of a's batch at the mid-step separations r_ab - half_dt v_ab, over the pairs within the
+// kernel's support at r_ab (the neighbour list may hold a few just beyond).
+double continuity_pairs(PairBatch& b, float half_dt, const CubicSplineKernel& kernel,
+                        const DiffusionPairConstants& diffusion, float hs_a);
 
 // The kernel-weighted sums of the Adami extrapolation of a wall particle (Adami et al. 2012, eq.
 // 27 and 22): sum W, sum P W, sum rho W r_wf, sum W v_f, from the batch's dx..r2, p, rho and vx..vz

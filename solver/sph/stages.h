@@ -15,6 +15,7 @@ namespace twinmix::sph {
 // weigh the particle with, P / rho^2 and 1 / rho. Scratch that a simulation keeps.
 struct PairFields {
   std::vector<float> mass, p_over_rho2, inv_rho;
+  std::vector<float> hydrostatic_scale;  // (rho / rho0)^(2 - gamma), for the density diffusion (D1)
 };
 
 // Accelerations of the fluid particles, written into the given arrays (size n_fluid).

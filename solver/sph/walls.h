@@ -56,7 +56,8 @@ inline PairSource pair_source(const Particles& ps, const std::vector<double>& vx
                               const std::vector<double>& vy, const std::vector<double>& vz,
                               std::size_t v_offset, const PairFields& f) {
   return {ps.x.data(), ps.y.data(), ps.z.data(), vx.data(), vy.data(), vz.data(), v_offset,
-          f.mass.data(), f.p_over_rho2.data(), f.inv_rho.data()};
+          ps.rho.data(), f.mass.data(), f.p_over_rho2.data(), f.inv_rho.data(),
+          f.hydrostatic_scale.data()};
 }
 
 // Calls f(walls) with the wall model of the run as a value of its type.

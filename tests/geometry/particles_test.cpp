@@ -17,7 +17,7 @@ namespace twinmix::geometry {
 namespace {
 
 using testing::paper;
-using testing::resolved;
+using testing::on_lattice;
 constexpr double kMm = 1e-3;
 
 Eigen::Vector3d rest_position(const sph::Particles& ps, std::size_t w) {
@@ -150,21 +150,21 @@ void expect_sound(const scene::Scene& s) {
   }
 }
 
-TEST(ExtruderParticles, KneadingBlockIsSound) { expect_sound(paper("kneading", 1.5)); }
-TEST(ExtruderParticles, ScrewIsSound) { expect_sound(paper("screw", 1.5)); }
-TEST(ExtruderParticles, CombinedImpellerIsSound) { expect_sound(paper("combined", 2.0)); }
+TEST(ExtruderParticles, KneadingBlockIsSound) { expect_sound(paper("kneading", 1.5, "monaghan", false)); }
+TEST(ExtruderParticles, ScrewIsSound) { expect_sound(paper("screw", 1.5, "monaghan", false)); }
+TEST(ExtruderParticles, CombinedImpellerIsSound) { expect_sound(paper("combined", 2.0, "monaghan", false)); }
 TEST(ExtruderParticles, AdamiLayersAreSound) {
-  expect_sound(paper("screw", 1.5, "adami"));
-  expect_sound(paper("kneading", 1.5, "adami"));
+  expect_sound(paper("screw", 1.5, "adami", false));
+  expect_sound(paper("kneading", 1.5, "adami", false));
 }
 TEST(ExtruderParticles, ReversedKneadingBlockIsSound) {
-  expect_sound(resolved({{"geometry", {{"element", "kneading"}, {"stagger_deg", -30}}},
+  expect_sound(on_lattice({{"geometry", {{"element", "kneading"}, {"stagger_deg", -30}}},
                          {"resolution", {{"dp_mm", 1.5}}},
                          {"wall", {{"model", "monaghan"}}}}));
 }
 
 TEST(ExtruderParticles, BodiesTurnAboutTheirAxes) {
-  const scene::Scene s = paper("kneading", 2.5);
+  const scene::Scene s = paper("kneading", 2.5, "monaghan", false);
   const sph::Setup setup = build_extruder(s);
   ASSERT_EQ(setup.bodies.size(), 3u);
   EXPECT_EQ(setup.bodies[0].omega_rad_s, 0);
@@ -186,7 +186,7 @@ TEST(ExtruderParticles, BodiesTurnAboutTheirAxes) {
 
 // A wall particle moved by its body's rotation stays on that body's surface at the later time.
 TEST(ExtruderParticles, WallParticlesFollowTheTurningSurface) {
-  const scene::Scene s = paper("screw", 2.5);
+  const scene::Scene s = paper("screw", 2.5, "monaghan", false);
   const ExtruderGeometry g(s);
   const sph::Setup setup = build_extruder(s);
   const sph::Particles& ps = setup.particles;
@@ -199,7 +199,7 @@ TEST(ExtruderParticles, WallParticlesFollowTheTurningSurface) {
 }
 
 TEST(ExtruderParticles, FullFillStartsOverDense) {
-  const scene::Scene s = resolved({{"geometry", {{"element", "kneading"}}},
+  const scene::Scene s = on_lattice({{"geometry", {{"element", "kneading"}}},
                                    {"resolution", {{"dp_mm", 2.5}}},
                                    {"fluid", {{"initial_overdensity", 0.01}}}});
   const sph::Setup setup = build_extruder(s);
@@ -210,7 +210,7 @@ TEST(ExtruderParticles, FullFillStartsOverDense) {
 
 TEST(ExtruderParticles, PartialFillTakesTheLowestPartUnderGravity) {
   for (double fraction : {0.25, 0.5, 0.75}) {
-    const scene::Scene s = resolved({{"geometry", {{"element", "screw"}}},
+    const scene::Scene s = on_lattice({{"geometry", {{"element", "screw"}}},
                                      {"resolution", {{"dp_mm", 1.5}}},
                                      {"fluid", {{"fill_fraction", fraction}}}});
     const ExtruderParticles ep = build_extruder_particles(s);
@@ -244,7 +244,7 @@ TEST(ExtruderParticles, PartialFillTakesTheLowestPartUnderGravity) {
 
 TEST(ExtruderParticles, ASoundSpeedTooLowForTheHydrostaticPressureIsWarned) {
   const auto warned = [](double c_m_s) {
-    const scene::Scene s = resolved({{"geometry", {{"element", "screw"}}},
+    const scene::Scene s = on_lattice({{"geometry", {{"element", "screw"}}},
                                      {"resolution", {{"dp_mm", 3.0}}},
                                      {"fluid", {{"fill_fraction", 0.9}, {"sound_speed_m_s", c_m_s}}}});
     for (const auto& w : build_extruder(s).warnings) {
@@ -257,13 +257,13 @@ TEST(ExtruderParticles, ASoundSpeedTooLowForTheHydrostaticPressureIsWarned) {
 }
 
 TEST(ExtruderParticles, GapBelowOneParticleSpacingIsAcceptedWithAWarning) {
-  const sph::Setup setup = build_extruder(paper("kneading", 3.0));
+  const sph::Setup setup = build_extruder(paper("kneading", 3.0, "monaghan", false));
   ASSERT_FALSE(setup.warnings.empty());
   bool gap = false;
   for (const auto& w : setup.warnings) gap = gap || w.rfind("geometry.gap_mm", 0) == 0;
   EXPECT_TRUE(gap);
-  EXPECT_TRUE(build_extruder(paper("kneading", 0.75 * 2)).warnings.empty() ||
-              build_extruder(paper("kneading", 1.5)).warnings.size() <= 1);
+  EXPECT_TRUE(build_extruder(paper("kneading", 0.75 * 2, "monaghan", false)).warnings.empty() ||
+              build_extruder(paper("kneading", 1.5, "monaghan", false)).warnings.size() <= 1);
 }
 
 }  // namespace

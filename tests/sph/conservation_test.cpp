@@ -74,11 +74,13 @@ double total_energy(const sph::Particles& ps, const sph::Constants& k) {
 // as growing energy. The Stoermer-Verlet scheme conserves a nearby energy. Measured over 3000 steps
 // (1500 h / c): the Heun-type scheme of the first version grew the energy of a 1000-particle box
 // 2800-fold; this one keeps this 512-particle box within 1.3 % (the time step adapts, so the scheme
-// is not exactly symplectic).
+// is not exactly symplectic). The density diffusion is off here: it damps sound by design (with
+// the default delta = 0.1 this box loses 99.6 % of its energy in the 3000 steps).
 TEST(Integrator, AcousticEnergyIsConservedWithoutViscosity) {
   auto r = scene::resolve({{"geometry", {{"element", "channel"}}},
                            {"fluid", {{"viscosity_pa_s", 0.0}}},
-                           {"resolution", {{"dp_mm", 0.1}}}});
+                           {"resolution", {{"dp_mm", 0.1}}},
+                           {"physics", {{"density_diffusion_delta", 0.0}}}});
   ASSERT_TRUE(r.ok());
   sph::Simulation sim(r.scene, test_setups::periodic_box(8, 1e-4, 0.2, 1e-3));
   const double E0 = total_energy(sim.particles(), sim.constants());

@@ -25,29 +25,8 @@ scene::Scene scene_with_filter(int every) {
   return r.scene;
 }
 
-// A slab of n x layers x n jittered fluid particles of uniform density rho, periodic in x and z,
-// with a free surface on both sides in y; with `wall_layers`, dummy wall particles of density
-// rho_wall below it (Adami walls).
 sph::Setup slab(int n, int layers, double rho, int wall_layers, double rho_wall) {
-  sph::Setup s;
-  const double L = n * kDp_m, m = kRho0 * kDp_m * kDp_m * kDp_m;
-  s.domain.lo = {0, -10 * kDp_m, 0};
-  s.domain.hi = {L, (layers + 10) * kDp_m, L};
-  s.domain.periodic = {true, false, true};
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-0.2, 0.2);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < layers; ++j)
-      for (int i = 0; i < n; ++i)
-        s.particles.add_fluid((i + 0.5 + u(rng)) * kDp_m, (j + 0.5 + u(rng)) * kDp_m,
-                              (k + 0.5 + u(rng)) * kDp_m, m, rho);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < wall_layers; ++j)
-      for (int i = 0; i < n; ++i)
-        s.particles.add_wall((i + 0.5) * kDp_m, -(j + 0.5) * kDp_m, (k + 0.5) * kDp_m, 0, 1, 0, m,
-                             rho_wall, 0, (j + 0.5) * kDp_m);
-  s.particles.finalise();
-  return s;
+  return test_setups::slab(n, layers, kDp_m, rho, wall_layers, rho_wall);
 }
 
 // Applies the filter once to the setup's particles.

@@ -79,7 +79,8 @@ struct Prepared {
 Prepared prepared(const std::string& wall_model) {
   sph::Setup s = fluid_beside_a_rotating_wall();
   sph::Constants k = sph::derive_constants(scene_with(wall_model), s);
-  k.body_force_m_s2 = s.body_force_m_s2;
+  EXPECT_GT(k.density_diffusion.delta, 0);  // the default: (D1) is part of the rates checked
+  EXPECT_GT(k.hydrostatic_density_gradient_kg_m4.norm(), 0);
   Prepared p{std::move(s), k};
   sph::move_walls(p.setup.particles, p.setup.bodies, p.setup.domain, 0.4);
   sph::update_pressure(p.setup.particles, p.k);
@@ -140,8 +141,15 @@ void expect_rates_match_brute_force(const std::string& wall_model) {
       if (!wall || adami) {
         const double m_b = wall ? ps.mass[b] * ps.rho[b] / k.rho0_kg_m3 : ps.mass[b];
         const Vec3 r_mid = r - dt / 2 * v_ab;
-        const double c = sph::continuity(m_b, v_ab, r_mid, k.kernel.gradient_factor(r_mid.norm()));
-        d += c, d_scale += std::abs(c);
+        const double F_mid = k.kernel.gradient_factor(r_mid.norm());
+        const double c = sph::continuity(m_b, v_ab, r_mid, F_mid);
+        // eq. (D1): V_b = m_b / rho_b, the hydrostatic part at the mid-step separation
+        const double s_ab = 0.5 * (k.eos.hydrostatic_gradient_scale(ps.rho[a]) +
+                                   k.eos.hydrostatic_gradient_scale(ps.rho[b]));
+        const double diffusion = sph::DensityDiffusionMolteni2009::rate(
+            k.density_diffusion.pair_factor(k.h_m, k.c_m_s), m_b / ps.rho[b], ps.rho[a] - ps.rho[b],
+            k.hydrostatic_density_gradient_kg_m4.dot(r_mid) * s_ab, F_mid);
+        d += c + diffusion, d_scale += std::abs(c) + std::abs(diffusion);
         const Vec3 u_ab = wall ? Vec3(velocity(ps, a) - Vec3(ps.ux[w], ps.uy[w], ps.uz[w])) : v_ab;
         term = sph::pressure_acceleration(m_b, ps.p[a], ps.rho[a], ps.p[b], ps.rho[b], r, F) +
                k.viscosity.acceleration(m_b, mu, ps.rho[a], mu, ps.rho[b], u_ab, r, r.squaredNorm(), F);

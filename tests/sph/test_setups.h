@@ -32,4 +32,29 @@ inline sph::Setup periodic_box(int n, double dp, double jitter, double speed, un
   return s;
 }
 
+// A slab of n x layers x n fluid particles of density rho on a lattice of spacing dp, each
+// displaced by up to 0.2 dp (fixed seed), periodic in x and z, with a free surface on both sides
+// in y; with `wall_layers`, dummy wall particles of density rho_wall below it (y < 0, normal +y).
+inline sph::Setup slab(int n, int layers, double dp, double rho, int wall_layers, double rho_wall) {
+  sph::Setup s;
+  const double L = n * dp, m = 1000 * dp * dp * dp;
+  s.domain.lo = {0, -10 * dp, 0};
+  s.domain.hi = {L, (layers + 10) * dp, L};
+  s.domain.periodic = {true, false, true};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < layers; ++j)
+      for (int i = 0; i < n; ++i)
+        s.particles.add_fluid((i + 0.5 + u(rng)) * dp, (j + 0.5 + u(rng)) * dp,
+                              (k + 0.5 + u(rng)) * dp, m, rho);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < wall_layers; ++j)
+      for (int i = 0; i < n; ++i)
+        s.particles.add_wall((i + 0.5) * dp, -(j + 0.5) * dp, (k + 0.5) * dp, 0, 1, 0, m,
+                             rho_wall, 0, (j + 0.5) * dp);
+  s.particles.finalise();
+  return s;
+}
+
 }  // namespace twinmix::test_setups
