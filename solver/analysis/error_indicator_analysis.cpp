@@ -9,6 +9,14 @@
 namespace twinmix::analysis {
 namespace {
 
+double largest_speed_m_s(const sph::Particles& ps) {
+  double v2 = 0;
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+    v2 = std::max(v2, ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i]);
+  }
+  return std::sqrt(v2);
+}
+
 nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
@@ -26,6 +34,7 @@ void ErrorIndicatorAnalysis::at_output(const sph::Simulation& sim) {
   last_output_s_ = sim.time();
   max_density_deviation_ =
       std::max(max_density_deviation_, max_density_deviation(ps, sim.constants().rho0_kg_m3));
+  max_speed_m_s_ = std::max(max_speed_m_s_, largest_speed_m_s(ps));
   const double dv = std::abs(fluid_volume(ps) / volume0_m3_ - 1);
   if (std::isfinite(dv)) max_volume_change_ = std::max(max_volume_change_, dv);
   if (count_non_finite(ps) > 0) return;  // the neighbour grid needs finite positions
@@ -43,6 +52,8 @@ void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, nlohmann::json& 
   result["error_indicators"] = {
       {"max_density_deviation", std::max(max_density_deviation_, final_deviation)},
       {"final_density_deviation", final_deviation},
+      {"max_speed_m_s", std::max(max_speed_m_s_, largest_speed_m_s(ps))},
+      {"final_max_speed_m_s", largest_speed_m_s(ps)},
       {"mass_relative_change", number_or_null(fluid_mass(ps) / mass0_kg_ - 1)},
       {"fluid_particles_lost",
        static_cast<long long>(fluid0_) - static_cast<long long>(ps.n_fluid)},
@@ -68,7 +79,8 @@ nlohmann::json ErrorIndicatorAnalysis::state() const {
           {"fluid0", fluid0_},             {"max_density_deviation", max_density_deviation_},
           {"max_volume_change", max_volume_change_}, {"max_inside", max_inside_},
           {"max_escaped", max_escaped_},   {"last_inside", last_inside_},
-          {"last_escaped", last_escaped_}, {"last_output_s", last_output_s_}};
+          {"last_escaped", last_escaped_}, {"last_output_s", last_output_s_},
+          {"max_speed_m_s", max_speed_m_s_}};
 }
 
 void ErrorIndicatorAnalysis::restore(const nlohmann::json& s) {
@@ -77,6 +89,7 @@ void ErrorIndicatorAnalysis::restore(const nlohmann::json& s) {
   s.at("max_volume_change").get_to(max_volume_change_), s.at("max_inside").get_to(max_inside_);
   s.at("max_escaped").get_to(max_escaped_), s.at("last_inside").get_to(last_inside_);
   s.at("last_escaped").get_to(last_escaped_), s.at("last_output_s").get_to(last_output_s_);
+  s.at("max_speed_m_s").get_to(max_speed_m_s_);
 }
 
 }  // namespace twinmix::analysis

@@ -24,6 +24,7 @@ class ErrorIndicatorAnalysis : public Analysis {
   std::size_t max_inside_ = 0, max_escaped_ = 0;
   std::size_t last_inside_ = 0, last_escaped_ = 0;
   double last_output_s_ = 0;
+  double max_speed_m_s_ = 0;  // the fastest fluid particle over the outputs
 };
 
 }  // namespace twinmix::analysis

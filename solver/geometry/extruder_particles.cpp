@@ -227,7 +227,7 @@ std::vector<Eigen::Vector3d> packed_sites(const scene::Scene& scene, const Extru
   const std::string key = packing_key(scene);
   auto cached = packing_memo().find(key);
   if (!cached) cached = load_packing(start.packing_cache_dir, key);
-  if (cached && cached->size() == sites.size()) {
+  if (cached) {
     out.packing_from_cache = true;
     packing_memo().keep(key, *cached);
     store_packing(start.packing_cache_dir, key, *cached);  // where only this process had it
@@ -243,8 +243,19 @@ std::vector<Eigen::Vector3d> packed_sites(const scene::Scene& scene, const Extru
   const auto sd = [&g, dp](const Eigen::Vector3d& p) { return g.signed_distance(p, 0, 2 * dp); };
   out.packing = pack_fluid(ps, s.domain, scene.resolution.h_over_dp * dp, dp, dp * dp * dz,
                            dp * dp * dp, sd);
-  std::vector<Eigen::Vector3d> packed(ps.n_fluid);
-  for (std::size_t a = 0; a < ps.n_fluid; ++a) packed[a] = {ps.x[a], ps.y[a], ps.z[a]};
+  // A particle the relaxation could not bring to dp/2 from the walls sits in a clearance narrower
+  // than dp (or a sliver of free space beside it): as on the lattice, no particle is kept there.
+  // Kept, the 50 % screw fill at dp 3 mm lost a particle into a solid through the clearance's
+  // unresolved wall by 0.17 s (docs/physics.md, "The packed start").
+  std::vector<char> keep(ps.n_fluid);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t a = 0; a < ps.n_fluid; ++a) {
+    keep[a] = sd({ps.x[a], ps.y[a], ps.z[a]}) >= (0.5 - kPackingToleranceDp) * dp;
+  }
+  std::vector<Eigen::Vector3d> packed;
+  for (std::size_t a = 0; a < ps.n_fluid; ++a) {
+    if (keep[a]) packed.push_back({ps.x[a], ps.y[a], ps.z[a]});
+  }
   packing_memo().keep(key, packed);
   store_packing(start.packing_cache_dir, key, packed);
   return packed;

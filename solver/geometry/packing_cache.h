@@ -15,7 +15,7 @@
 namespace twinmix::geometry {
 
 // The version of the packing algorithm: part of every key.
-constexpr const char* kPackingVersion = "packing-1";
+constexpr const char* kPackingVersion = "packing-2";
 
 // The canonical JSON of what a packing depends on: the resolved geometry, dp and h / dp, the wall
 // model and layers, kPackingVersion and the build's model version and commit (so that a cache

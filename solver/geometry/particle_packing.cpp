@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kClearance_dp = 0.5;     // the constraint sd >= dp/2
 constexpr double kGradientStep_dp = 1e-3;  // one-sided differences of the signed distance
-constexpr double kNewtonTolerance_dp = 1e-3;  // sd within this of dp/2 ends the projection
+constexpr double kNewtonTolerance_dp = kPackingToleranceDp;  // sd this near dp/2 ends it
 
 using Vec3 = Eigen::Vector3d;
 

@@ -31,6 +31,9 @@ struct PackingReport {
   std::size_t inside_solid = 0;  // particles with sd < 0 at the end: 0 by construction
 };
 
+// The projection's tolerance on sd = dp/2, in dp.
+constexpr double kPackingToleranceDp = 1e-3;
+
 struct PackingOptions {
   int iterations = 200;
   double zeta = 0.2;              // delta r = -zeta h^2 grad S

@@ -166,11 +166,12 @@ std::vector<Parameter> declare() {
              bind(re, &R::dp_mm)),
       number("resolution.h_over_dp", 1.5, 1.0, 3.0, "", "Smoothing length h / dp; support is 2h",
              bind(re, &R::h_over_dp)),
-      boolean("resolution.packed_start", true,
+      boolean("resolution.packed_start", false,
               "Extruders: the fluid fills the whole free space and is relaxed against the walls "
               "before t = 0, so that every kernel sum is near 1 (cached per geometry and "
-              "resolution); false = the lattice that keeps dp/2 from every wall "
-              "(docs/physics.md, \"The packed start\")",
+              "resolution); false = the lattice that keeps dp/2 from every wall, the default "
+              "because a packed pool of water at dp 3 mm lost particles into the solids where the "
+              "lattice's did not (docs/physics.md, \"The packed start\")",
               bind(re, &R::packed_start)),
 
       choice("wall.model", "adami", {"adami", "monaghan"},

@@ -23,7 +23,7 @@ scene::Scene screw_scene(double fill, double barrel_radius_mm, double gap_mm) {
   const json user = {{"geometry", {{"element", "screw"}, {"length_mm", 75}, {"barrel_radius_mm", barrel_radius_mm},
                                    {"gap_mm", gap_mm}}},
                      {"fluid", {{"fill_fraction", fill}}},
-                     {"resolution", {{"dp_mm", 3.0}}}};
+                     {"resolution", {{"dp_mm", 3.0}, {"packed_start", true}}}};
   const scene::Resolution r = scene::resolve(user);
   EXPECT_TRUE(r.ok()) << scene::format_errors(r.errors);
   return r.scene;
