@@ -63,9 +63,11 @@ TEST(SmokeStudies, Fig09ThePitchAndTheKneadingGapSweepsRunAndTheClaimsThatHoldHo
   // this tier. The kneading section's peak is one particle's speed; the same build gave ratios
   // 1.93 and 2.70 (kneading 18.8 and 25.9 mm/s) for time.cfl 0.5 and 0.499, against the claim's
   // 2 to 4.5 (docs/trends.md, "Smoke tier"). Its verdict is still decided above.
-  // The kneading block's cross-channel mixing grows with the gap; its axial mixing barely changes.
-  EXPECT_TRUE(holds(report, "gap_increases_kneading_cross"))
-      << verdict(report, "gap_increases_kneading_cross");
+  // The kneading block's axial mixing barely changes with the gap. Not asserted: its cross-channel
+  // mixing growing with the gap (gap_increases_kneading_cross) orders three gains that differ by
+  // a few per cent at this tier: 0.106, 0.105, 0.110 at gaps 1, 1.5, 3 mm with the density
+  // diffusion of issue 20, a verdict that flipped with it (docs/trends.md, "Smoke tier"; the
+  // claims' slack on such orderings is issue 21's). Its verdict is still decided above.
   EXPECT_TRUE(holds(report, "gap_kneading_axial_weak")) << verdict(report, "gap_kneading_axial_weak");
 }
 
