@@ -15,6 +15,7 @@ commands:
   run SCENE.json --out DIR [--threads N] [--progress bar|jsonl] [--checkpoint-every-s S]
                           one SPH run; writes DIR/result.json (and DIR/checkpoint.h5 every
                           S wall seconds, default 600; a run started again resumes from it)
+      [--packing-cache DIR]  where packed starts are shared between runs (docs/physics.md)
   geometry SCENE.json [--json] [--svg FILE] [--export FILE]
                           the extruder geometry report, a cross-section picture, particles to HDF5
   study SPEC.json --db FILE [--tier NAME] [--workers N] [--threads-per-run M] [--dry-run]
