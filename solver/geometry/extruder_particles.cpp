@@ -222,8 +222,7 @@ std::vector<Eigen::Vector3d> packed_sites(const scene::Scene& scene, const Extru
                                           const sph::Setup& s, const std::vector<WallPoint>& walls,
                                           double dp, double dz, const StartOptions& start,
                                           ExtruderParticles& out) {
-  std::vector<Eigen::Vector3d> sites = fluid_lattice(g, dp, dz, 0);
-  if (!start.relax) return sites;
+  if (!start.relax) return fluid_lattice(g, dp, dz, 0);
   const std::string key = packing_key(scene);
   auto cached = packing_memo().find(key);
   if (!cached) cached = load_packing(start.packing_cache_dir, key);
@@ -233,6 +232,7 @@ std::vector<Eigen::Vector3d> packed_sites(const scene::Scene& scene, const Extru
     store_packing(start.packing_cache_dir, key, *cached);  // where only this process had it
     return std::move(*cached);
   }
+  const std::vector<Eigen::Vector3d> sites = fluid_lattice(g, dp, dz, 0);
   sph::Particles ps;
   for (const Eigen::Vector3d& p : sites) ps.add_fluid(p.x(), p.y(), p.z(), 0, 1);
   for (const WallPoint& w : walls) {
