@@ -2,6 +2,7 @@
 // (orchestrator/trends.h, docs/trends.md).
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "app/commands.h"
 #include "orchestrator/store.h"
@@ -11,18 +12,38 @@ namespace twinmix::app {
 
 namespace {
 
+// "0.44 %, 12" for the runs a verdict rests on; "-" where they recorded nothing.
+std::string density_cell(const nlohmann::json& row) {
+  std::ostringstream cell;
+  cell << std::defaultfloat << std::setprecision(3);
+  if (row["max_density_deviation"].is_number()) {
+    cell << 100 * row["max_density_deviation"].get<double>() << " %";
+  } else {
+    cell << "-";
+  }
+  cell << ", ";
+  if (row["max_particles_inside_solid"].is_number()) {
+    cell << row["max_particles_inside_solid"].get<double>();
+  } else {
+    cell << "-";
+  }
+  return cell.str();
+}
+
 void print_table(const nlohmann::json& report, const nlohmann::json& convergence) {
   std::cout << "trends at tier " << report["tier"].get<std::string>() << "\n\n";
-  std::cout << "| claim | figure | paper | tolerance | measured | verdict |\n"
-            << "|---|---|---|---|---|---|\n";
+  std::cout << "| claim | figure | paper | tolerance | min window s | measured | largest density "
+               "deviation, fluid inside solids | verdict |\n"
+            << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& row : report["claims"]) {
     std::string measured = row["summary"].get<std::string>();
     const std::string note = row["note"].get<std::string>();
     if (!note.empty()) measured += (measured.empty() ? "" : " ") + ("(" + note + ")");
     std::cout << "| " << row["claim"].get<std::string>() << " | " << row["figure"].get<std::string>()
               << " | " << row["paper"].get<std::string>() << " | "
-              << row["tolerance"].get<std::string>() << " | " << measured << " | "
-              << row["verdict"].get<std::string>() << " |\n";
+              << row["tolerance"].get<std::string>() << " | " << std::defaultfloat
+              << std::setprecision(3) << row["min_window_s"].get<double>() << " | " << measured
+              << " | " << density_cell(row) << " | " << row["verdict"].get<std::string>() << " |\n";
   }
   const auto& c = report["counts"];
   std::cout << "\n" << c["holds"] << " hold, " << c["fails"] << " fail, " << c["inconclusive"]

@@ -5,12 +5,44 @@
 #include <optional>
 #include <set>
 
+#include "orchestrator/trends_checks.h"
 #include "orchestrator/trends_claims.h"
 #include "orchestrator/trends_data.h"
 
 namespace twinmix::orchestrator {
 
 using nlohmann::json;
+
+namespace {
+
+// What a verdict rests on: the shortest completed run of the claim's studies (simulated s), and
+// the largest density deviation and most fluid particles inside a solid among their runs.
+struct Basis {
+  std::optional<double> shortest_s, density, inside;
+};
+
+Basis basis_of(const trends::Studies& studies, const std::vector<std::string>& names) {
+  Basis b;
+  auto largest = [](std::optional<double>& into, const std::optional<double>& v) {
+    if (v) into = std::max(into.value_or(*v), *v);
+  };
+  for (const auto& name : names) {
+    for (const auto& run : studies.at(name).runs) {
+      if (!run.completed()) continue;
+      if (const auto t = trends::end_time(run)) b.shortest_s = std::min(b.shortest_s.value_or(*t), *t);
+      largest(b.density, run.max_density_deviation);
+      largest(b.inside, run.max_inside_solid);
+    }
+  }
+  return b;
+}
+
+json number_or_null(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+// The paper's density promise (section 3) that a verdict's runs are held to.
+constexpr double kPaperDensityDeviation = 0.01;
+
+}  // namespace
 
 json evaluate_trends(const Store& store, const std::string& tier) {
   trends::Studies studies;
@@ -22,6 +54,19 @@ json evaluate_trends(const Store& store, const std::string& tier) {
                  {kVerdictNotRun, 0}};
   for (const auto& claim : trends::claims()) {
     trends::Outcome outcome = claim.evaluate(studies);
+    const Basis basis = basis_of(studies, claim.studies);
+    if (outcome.verdict != kVerdictNotRun && basis.shortest_s && *basis.shortest_s < claim.min_window_s - 1e-9) {
+      outcome.verdict = kVerdictInconclusive;
+      outcome.note = "runs of " + trends::fmt(*basis.shortest_s) +
+                     " s are shorter than the claim's minimum window of " +
+                     trends::fmt(claim.min_window_s) + " s";
+    }
+    const bool beyond = basis.density && *basis.density > kPaperDensityDeviation;
+    if (beyond && outcome.verdict != kVerdictNotRun) {
+      outcome.note += std::string(outcome.note.empty() ? "" : "; ") +
+                      "rests on runs beyond the paper's 1 % density variation (" +
+                      trends::fmt(100 * *basis.density) + " %)";
+    }
     std::string names;
     json ids = json::array();
     for (const auto& name : claim.studies) {
@@ -35,6 +80,11 @@ json evaluate_trends(const Store& store, const std::string& tier) {
                     {"study_ids", ids},
                     {"paper", claim.paper},
                     {"tolerance", claim.tolerance},
+                    {"min_window_s", claim.min_window_s},
+                    {"shortest_run_s", number_or_null(basis.shortest_s)},
+                    {"max_density_deviation", number_or_null(basis.density)},
+                    {"max_particles_inside_solid", number_or_null(basis.inside)},
+                    {"beyond_paper_density", beyond},
                     {"measured", outcome.measured},
                     {"summary", outcome.summary},
                     {"verdict", outcome.verdict},

@@ -56,9 +56,17 @@ Lookup lookup(const Studies& studies, const std::string& name, const std::string
   return out;
 }
 
-std::optional<double> gain(const RunData& run, const std::string& volume) {
+std::optional<double> rate(const RunData& run, const std::string& volume) {
   const Curve* c = curve_of(run, volume);
-  return c ? mean_gain(*c) : std::nullopt;
+  return c ? fitted_rate(*c) : std::nullopt;
+}
+
+std::optional<double> gain_at(const RunData& run, const std::string& volume, double t_s) {
+  const Curve* c = curve_of(run, volume);
+  if (!c) return std::nullopt;
+  const auto m0 = initial_m(*c), m = m_at(*c, t_s);
+  if (!m0 || !m) return std::nullopt;
+  return *m - *m0;
 }
 
 std::optional<double> final_gain(const RunData& run, const std::string& volume) {
@@ -81,18 +89,52 @@ std::optional<double> time_to(const RunData& run, const std::string& volume, dou
 }
 
 
-Gains gains_of(const std::vector<const RunData*>& runs) {
-  Gains g;
+Rates rates_of(const std::vector<const RunData*>& runs) {
+  Rates r;
   for (const RunData* run : runs) {
-    const auto g1 = gain(*run, "one"), g2 = gain(*run, "two");
-    if (!g1 || !g2) {
-      g.missing = "run " + run->run_id.substr(0, 12) + " has no <M>(t) curves";
-      return g;
+    const Curve *c1 = curve_of(*run, "one"), *c2 = curve_of(*run, "two");
+    const std::string name = "run " + run->run_id.substr(0, 12);
+    if (!c1 || !c2 || !initial_m(*c1) || !initial_m(*c2)) {
+      r.missing = name + " has no <M>(t) curves";
+      return r;
     }
-    g.one.push_back(*g1);
-    g.two.push_back(*g2);
+    const auto k1 = fitted_rate(*c1), k2 = fitted_rate(*c2);
+    if (!k1 || !k2) {
+      r.saturated = name + ": <M> passes " + fmt(kRateCeiling) + " before its second sample";
+      return r;
+    }
+    r.one.push_back(*k1);
+    r.two.push_back(*k2);
   }
-  return g;
+  return r;
+}
+
+Outcome Rates::failure() const {
+  return missing.empty() ? with_verdict(kVerdictInconclusive, saturated)
+                         : with_verdict(kVerdictNotRun, missing);
+}
+
+const char* ordered(double a, double b, double slack) {
+  if (a > b + slack) return kVerdictHolds;
+  if (a < b - slack) return kVerdictFails;
+  return kVerdictInconclusive;
+}
+
+const char* worse(const char* a, const char* b) {
+  auto rank = [](const char* v) {
+    const std::string s = v;
+    return s == kVerdictNotRun ? 3 : s == kVerdictFails ? 2 : s == kVerdictInconclusive ? 1 : 0;
+  };
+  return rank(a) >= rank(b) ? a : b;
+}
+
+std::optional<std::string> length_mismatch(const RunData& run) {
+  if (!run.mixing_length_mm) return "the run does not record its mixing length L";
+  if (std::abs(*run.mixing_length_mm / kPaperMixingLength_mm - 1) <= kLengthTolerance) {
+    return std::nullopt;
+  }
+  return "L = " + fmt(*run.mixing_length_mm) + " mm, not the paper's " +
+         fmt(kPaperMixingLength_mm) + " mm: a level of <M> depends on L";
 }
 
 // Non-decreasing within the slack, and a real increase from the first to the last.
@@ -126,18 +168,18 @@ Outcome increases_with(const Studies& studies, const std::string& study, const s
                        const std::vector<json>& values, bool volume_one, bool volume_two) {
   const Lookup l = lookup(studies, study, path, values);
   if (!l.ok()) return with_verdict(kVerdictNotRun, l.missing);
-  const Gains g = gains_of(l.runs);
-  if (!g.missing.empty()) return with_verdict(kVerdictNotRun, g.missing);
+  const Rates g = rates_of(l.runs);
+  if (!g.ok()) return g.failure();
   bool holds = true;
   Outcome out;
   if (volume_one) {
-    out.measured["mean_gain_one"] = keyed(values, g.one);
-    out.summary += series("V1 mean gain", values, g.one);
+    out.measured["rate_one_1_s"] = keyed(values, g.one);
+    out.summary += series("V1 k", values, g.one);
     holds = holds && increases(g.one);
   }
   if (volume_two) {
-    out.measured["mean_gain_two"] = keyed(values, g.two);
-    out.summary += std::string(out.summary.empty() ? "" : "; ") + series("V2 mean gain", values, g.two);
+    out.measured["rate_two_1_s"] = keyed(values, g.two);
+    out.summary += std::string(out.summary.empty() ? "" : "; ") + series("V2 k", values, g.two);
     holds = holds && increases(g.two);
   }
   out.verdict = holds ? kVerdictHolds : kVerdictFails;

@@ -26,6 +26,9 @@ struct Claim {
   std::string id, claim, figure;
   std::vector<std::string> studies;  // the studies it reads
   std::string paper, tolerance;
+  // The shortest run (simulated s) the claim can be read on; below it the verdict is
+  // inconclusive whichever way the numbers point (docs/trends.md, "Rules"). 0: none.
+  double min_window_s = 0;
   std::function<Outcome(const Studies&)> evaluate;
 };
 

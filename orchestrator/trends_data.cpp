@@ -67,6 +67,12 @@ StudyData load_study_by_id(const Store& store, const std::string& study_id,
     if (record.run.particles_fluid || record.run.particles_wall) {
       run.particles = record.run.particles_fluid.value_or(0) + record.run.particles_wall.value_or(0);
     }
+    for (const auto& [name, value] : store.metrics(run.run_id)) {
+      if (name == "error_indicators.max_density_deviation") run.max_density_deviation = value;
+      if (name == "error_indicators.max_particles_inside_solid") run.max_inside_solid = value;
+    }
+    const json length_m = run.diagnostics.value("mixing", json::object()).value("length_m", json());
+    if (length_m.is_number()) run.mixing_length_mm = length_m.get<double>() * 1e3;
     run.curves = store.curves(run.run_id);
     run.figures = store.mixing_figures(run.run_id);
     out.runs.push_back(std::move(run));
@@ -147,6 +153,34 @@ std::optional<double> extrapolate_m(const Curve& curve, double t_s) {
   const double slope = (n * stm - st * sm) / det;
   const double intercept = (sm - slope * st) / n;
   return intercept + slope * t_s;
+}
+
+std::optional<double> fitted_rate(const Curve& curve) {
+  const auto s = samples(curve);
+  if (s.size() < 3 || s.front().second >= 1) return std::nullopt;
+  const double m0 = s.front().second, t0 = s.front().first;
+  double sty = 0, stt = 0;
+  int n = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const auto [t, m] = s[i];
+    if (m > kRateCeiling) break;
+    const double dt = t - t0;
+    const double y = -std::log((1 - m) / (1 - m0));
+    sty += dt * y, stt += dt * dt, ++n;
+  }
+  if (n < 2 || stt <= 0) return std::nullopt;
+  return sty / stt;
+}
+
+std::optional<double> slope_between(const Curve& curve, double from_s, double to_s) {
+  double n = 0, st = 0, sm = 0, stt = 0, stm = 0;
+  for (const auto& [t, m] : samples(curve)) {
+    if (t < from_s - kValueTolerance || t > to_s + kValueTolerance) continue;
+    n += 1, st += t, sm += m, stt += t * t, stm += t * m;
+  }
+  const double det = n * stt - st * st;
+  if (n < 2 || det <= 0) return std::nullopt;
+  return (n * stm - st * sm) / det;
 }
 
 const Curve* curve_of(const RunData& run, const std::string& volume) {

@@ -22,6 +22,8 @@ struct RunData {
   std::optional<std::int64_t> particles;  // fluid + wall
   std::map<std::string, Curve> curves;    // "one", "two"
   std::map<std::string, MixingFigures> figures;
+  // From the run's error indicators and diagnostics (nullopt where the run did not record them).
+  std::optional<double> max_density_deviation, max_inside_solid, mixing_length_mm;
   bool completed() const { return status == RunStatus::Completed; }
 };
 
@@ -57,6 +59,16 @@ std::optional<double> m_at(const Curve& curve, double t_s);
 // <M> extrapolated linearly to t_s from a least-squares line through the samples of the second
 // half of the run (the paper's screws mix linearly after 10 s).
 std::optional<double> extrapolate_m(const Curve& curve, double t_s);
+
+// The fitted rate k (1/s) of an exponential approach to the mixed state,
+// <M>(t) = 1 - (1 - <M>(0)) exp(-k t): the least-squares slope through the origin of
+// -ln((1 - <M>(t)) / (1 - <M>(0))) over the samples with t > 0 up to (not including) the first
+// above kRateCeiling (docs/trends.md, "Rules shared by the claims"); nullopt with fewer than two.
+inline constexpr double kRateCeiling = 0.95;
+std::optional<double> fitted_rate(const Curve& curve);
+// The least-squares slope of <M>(t) over the samples with t in [from_s, to_s]; nullopt with fewer
+// than two.
+std::optional<double> slope_between(const Curve& curve, double from_s, double to_s);
 
 const Curve* curve_of(const RunData& run, const std::string& volume);
 

@@ -11,6 +11,14 @@ namespace twinmix::analysis {
 namespace {
 
 constexpr double kDefaultLengthOverH = 2.0;  // L = 2h, the paper's section 3
+constexpr double kMPerMm = 1e-3;
+
+// L: analysis.mixing_length_mm where it is set (> 0), else mixing_length_over_h x h.
+double mixing_length_m(const scene::Scene& scene, double h_m) {
+  const double fixed_mm = scene.analysis.value("mixing_length_mm", 0.0);
+  if (fixed_mm > 0) return fixed_mm * kMPerMm;
+  return scene.analysis.value("mixing_length_over_h", kDefaultLengthOverH) * h_m;
+}
 
 nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
@@ -19,8 +27,7 @@ nlohmann::json number_or_null(double v) {
 }  // namespace
 
 MixingAnalysis::MixingAnalysis(const scene::Scene& scene, const sph::Simulation& sim)
-    : length_m_(scene.analysis.value("mixing_length_over_h", kDefaultLengthOverH) *
-                sim.constants().h_m),
+    : length_m_(mixing_length_m(scene, sim.constants().h_m)),
       volumes_(mark_tracked_volumes(sim.particles())) {}
 
 void MixingAnalysis::at_output(const sph::Simulation& sim) {

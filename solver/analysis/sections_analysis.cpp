@@ -50,13 +50,15 @@ PlaneGrid section_grid(const sph::Simulation& sim, double z_m) {
 
 struct Section {
   PlaneGrid grid;
-  std::vector<double> vx, vy, vz, ftle;      // m/s and 1/s per grid point, NaN outside the fluid
+  // m/s and 1/s per grid point, NaN outside the fluid; ftle is the standard (singular-value)
+  // FTLE, ftle_eq11 the paper's eq. (11) (solver/analysis/ftle.h).
+  std::vector<double> vx, vy, vz, ftle, ftle_eq11;
   std::vector<double> wall_x_mm, wall_y_mm;  // wall particles within dp of the plane
 };
 
 Section sample_section(const sph::Simulation& sim, double z_m, const FtleAnalysis* ftle) {
   const sph::Particles& ps = sim.particles();
-  Section s{section_grid(sim, z_m), {}, {}, {}, {}, {}, {}};
+  Section s{section_grid(sim, z_m), {}, {}, {}, {}, {}, {}, {}};
   const double window = sim.constants().dp_m;
   for (std::size_t i = ps.n_fluid; i < ps.size(); ++i) {
     if (std::abs(sim.domain().wrap_delta(2, ps.z[i] - s.grid.z_m)) >= window) continue;
@@ -70,6 +72,7 @@ Section sample_section(const sph::Simulation& sim, double z_m, const FtleAnalysi
       sample_plane(s.grid, fluid, sim.domain(), sim.constants().kernel, {&vx, &vy, &vz});
   s.vx = std::move(v.fields[0]), s.vy = std::move(v.fields[1]), s.vz = std::move(v.fields[2]);
   s.ftle.assign(s.grid.size(), kNaN);
+  s.ftle_eq11.assign(s.grid.size(), kNaN);
   if (ftle && ftle->has_field()) {
     // The forward FTLE lives at the positions of the window start; volumes from the current state.
     const std::vector<std::uint32_t> slot = fluid_slots(ps);
@@ -79,14 +82,45 @@ Section sample_section(const sph::Simulation& sim, double z_m, const FtleAnalysi
     for (std::size_t i = 0; i < n; ++i)
       start.mass[slot[i]] = ps.mass[i], start.rho[slot[i]] = ps.rho[i];
     start.n_fluid = n;
-    PlaneSample f =
-        sample_plane(s.grid, start, sim.domain(), sim.constants().kernel, {&ftle->field().sigma});
+    PlaneSample f = sample_plane(s.grid, start, sim.domain(), sim.constants().kernel,
+                                 {&ftle->field().sigma, &ftle->field().sigma_eq11});
     // Only where the current state has fluid, so that all pictures share one outline.
     for (std::size_t p = 0; p < s.grid.size(); ++p) {
-      if (!std::isnan(s.vz[p])) s.ftle[p] = f.fields[0][p];
+      if (!std::isnan(s.vz[p])) s.ftle[p] = f.fields[0][p], s.ftle_eq11[p] = f.fields[1][p];
     }
   }
   return s;
+}
+
+// Mean and largest of a field over the grid points that hold a value.
+struct FieldStats {
+  std::size_t points = 0;
+  double sum = 0, max = -INFINITY;
+  void add(double x) {
+    if (std::isnan(x)) return;
+    ++points, sum += x, max = std::max(max, x);
+  }
+  double mean() const { return sum / double(points); }
+};
+
+// The axial velocity over the fluid points of a section: mean, mean magnitude, standard
+// deviation, and the 1st and 99th percentiles (nearest rank), robust against one odd point.
+struct AxialStats {
+  double mean = 0, mean_abs = 0, std = 0, p01 = 0, p99 = 0;
+};
+
+AxialStats axial_stats(std::vector<double> v) {
+  AxialStats a;
+  if (v.empty()) return a;
+  const double n = double(v.size());
+  for (double x : v) a.mean += x, a.mean_abs += std::abs(x);
+  a.mean /= n, a.mean_abs /= n;
+  for (double x : v) a.std += (x - a.mean) * (x - a.mean);
+  a.std = std::sqrt(a.std / n);
+  std::sort(v.begin(), v.end());
+  auto rank = [&](double q) { return v[std::size_t(std::floor(q * double(v.size() - 1)))]; };
+  a.p01 = rank(0.01), a.p99 = rank(0.99);
+  return a;
 }
 
 std::string section_name(double z_mm) {
@@ -99,7 +133,7 @@ void write_csv(const std::string& path, const Section& s, double t_s) {
   std::ofstream out(path);
   out << "# flow section z = " << s.grid.z_m * kMmPerM << " mm, t = " << t_s
       << " s; empty values: outside the fluid\n"
-      << "x_mm,y_mm,vx_mm_s,vy_mm_s,vz_mm_s,in_plane_speed_mm_s,ftle_1_s\n";
+      << "x_mm,y_mm,vx_mm_s,vy_mm_s,vz_mm_s,in_plane_speed_mm_s,ftle_1_s,ftle_eq11_1_s\n";
   auto cell = [&](double v) { return std::isnan(v) ? std::string() : std::to_string(v); };
   for (int j = 0; j < s.grid.ny; ++j) {
     for (int i = 0; i < s.grid.nx; ++i) {
@@ -107,7 +141,7 @@ void write_csv(const std::string& path, const Section& s, double t_s) {
       const double speed = std::hypot(s.vx[p], s.vy[p]) * kMmPerM;
       out << s.grid.x(i) * kMmPerM << ',' << s.grid.y(j) * kMmPerM << ',' << cell(s.vx[p] * kMmPerM)
           << ',' << cell(s.vy[p] * kMmPerM) << ',' << cell(s.vz[p] * kMmPerM) << ',' << cell(speed)
-          << ',' << cell(s.ftle[p]) << '\n';
+          << ',' << cell(s.ftle[p]) << ',' << cell(s.ftle_eq11[p]) << '\n';
     }
   }
   if (!out) throw std::runtime_error("cannot write " + path);
@@ -156,34 +190,39 @@ void SectionsAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result
   for (double z_mm : z_mm_) {
     const Section s = sample_section(sim, z_mm / kMmPerM, ftle_);
     const std::size_t np = s.grid.size();
-    std::vector<double> speed(np), axial(np), u(np), v(np);
-    double peak = 0, sum_vz = 0, sum_abs_vz = 0, ftle_sum = 0, ftle_max = -INFINITY;
-    std::size_t fluid_points = 0, ftle_points = 0;
+    std::vector<double> speed(np), axial(np), u(np), v(np), fluid_axial;
+    double peak = 0;
+    FieldStats ftle_std, ftle_eq11;
     for (std::size_t p = 0; p < np; ++p) {
       u[p] = s.vx[p] * kMmPerM, v[p] = s.vy[p] * kMmPerM;
       speed[p] = std::hypot(u[p], v[p]), axial[p] = s.vz[p] * kMmPerM;
       if (std::isnan(axial[p])) continue;
-      ++fluid_points;
+      fluid_axial.push_back(axial[p]);
       peak = std::max(peak, speed[p]);
-      sum_vz += axial[p], sum_abs_vz += std::abs(axial[p]);
-      if (!std::isnan(s.ftle[p]))
-        ++ftle_points, ftle_sum += s.ftle[p], ftle_max = std::max(ftle_max, s.ftle[p]);
+      ftle_std.add(s.ftle[p]), ftle_eq11.add(s.ftle_eq11[p]);
     }
     const double cell_mm2 = std::pow(s.grid.spacing_m * kMmPerM, 2);
+    const bool any = !fluid_axial.empty();
+    auto or_null = [any](double x) { return any ? nlohmann::json(x) : nlohmann::json(); };
+    const AxialStats vz = axial_stats(fluid_axial);
     nlohmann::json entry = {
         {"z_mm", s.grid.z_m * kMmPerM},
         {"t_s", sim.time()},
         {"grid",
          {{"nx", s.grid.nx}, {"ny", s.grid.ny}, {"spacing_mm", s.grid.spacing_m * kMmPerM}}},
-        {"fluid_area_mm2", double(fluid_points) * cell_mm2},
-        {"peak_in_plane_speed_mm_s", fluid_points ? nlohmann::json(peak) : nlohmann::json()},
-        {"mean_axial_velocity_mm_s",
-         fluid_points ? nlohmann::json(sum_vz / fluid_points) : nlohmann::json()},
-        {"mean_abs_axial_velocity_mm_s",
-         fluid_points ? nlohmann::json(sum_abs_vz / fluid_points) : nlohmann::json()}};
-    if (ftle_points) {
-      entry["ftle_mean_1_s"] = ftle_sum / ftle_points, entry["ftle_max_1_s"] = ftle_max;
+        {"fluid_area_mm2", double(fluid_axial.size()) * cell_mm2},
+        {"peak_in_plane_speed_mm_s", or_null(peak)},
+        {"mean_axial_velocity_mm_s", or_null(vz.mean)},
+        {"mean_abs_axial_velocity_mm_s", or_null(vz.mean_abs)},
+        {"std_axial_velocity_mm_s", or_null(vz.std)},
+        {"p01_axial_velocity_mm_s", or_null(vz.p01)},
+        {"p99_axial_velocity_mm_s", or_null(vz.p99)}};
+    if (ftle_std.points) {
+      entry["ftle_mean_1_s"] = ftle_std.mean(), entry["ftle_max_1_s"] = ftle_std.max;
       entry["ftle_window_s"] = {ftle_->field_start_s(), ftle_->field_end_s()};
+    }
+    if (ftle_eq11.points) {
+      entry["ftle_eq11_mean_1_s"] = ftle_eq11.mean(), entry["ftle_eq11_max_1_s"] = ftle_eq11.max;
     }
     if (!dir.empty()) {
       const std::string base = section_name(s.grid.z_m * kMmPerM);
@@ -199,7 +238,7 @@ void SectionsAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result
                  render_svg(heat_map(s, std::string("axial velocity, ") + where,
                                      "axial velocity v_z (mm/s)", axial, ColourScale::Diverging)));
       nlohmann::json files = {base + ".csv", base + "_in_plane.svg", base + "_axial.svg"};
-      if (ftle_points) {
+      if (ftle_std.points) {
         write_text(dir + "/" + base + "_ftle.svg",
                    render_svg(heat_map(s, std::string("FTLE, ") + where, "FTLE (1/s)", s.ftle,
                                        ColourScale::Sequential)));

@@ -69,6 +69,17 @@ TEST(Pipeline, NoAnalysisAskedMeansOnlyTheErrorIndicators) {
   EXPECT_EQ(analysis::make_analyses(scene_with(json::object()), sim).size(), 2u);  // + mixing
 }
 
+TEST(Pipeline, MixingLengthInMillimetresOverridesTheMultipleOfH) {
+  std::vector<double> x0;
+  const std::string out = ::testing::TempDir() + "twinmix_analysis_length";
+  std::filesystem::create_directories(out);
+  const json fixed = run(scene_with({{"mixing_length_mm", 3.0}}), out, x0);
+  EXPECT_DOUBLE_EQ(fixed.at("diagnostics").at("mixing").at("length_m").get<double>(), 3e-3);
+  const json by_h = run(scene_with(json::object()), out, x0);
+  EXPECT_DOUBLE_EQ(by_h["diagnostics"]["mixing"]["length_m"].get<double>(), 2 * 1.5 * kDp);
+  EXPECT_NE(fixed["curves"]["volume_one"][0], by_h["curves"]["volume_one"][0]);
+}
+
 TEST(Pipeline, ShortRunWritesCurvesDiagnosticsSectionsAndSnapshots) {
   const std::string out = ::testing::TempDir() + "twinmix_analysis_pipeline";
   std::filesystem::remove_all(out);
@@ -105,6 +116,15 @@ TEST(Pipeline, ShortRunWritesCurvesDiagnosticsSectionsAndSnapshots) {
   const json& section = d["sections"][0];
   EXPECT_GT(section.at("peak_in_plane_speed_mm_s").get<double>(), 0);
   EXPECT_LT(section.at("peak_in_plane_speed_mm_s").get<double>(), std::sqrt(2.0) * kSpeed * 1e3);
+  // The paper's eq. (11) beside the standard FTLE: |eigenvalue| <= largest singular value at
+  // every particle, and the plane samples both with the same weights.
+  ASSERT_TRUE(section.at("ftle_eq11_max_1_s").is_number());
+  EXPECT_LE(section["ftle_eq11_max_1_s"].get<double>(), section.at("ftle_max_1_s").get<double>() + 1e-12);
+  EXPECT_LE(section.at("p01_axial_velocity_mm_s").get<double>(),
+            section.at("mean_axial_velocity_mm_s").get<double>());
+  EXPECT_LE(section["mean_axial_velocity_mm_s"].get<double>(),
+            section.at("p99_axial_velocity_mm_s").get<double>());
+  EXPECT_GE(section.at("std_axial_velocity_mm_s").get<double>(), 0);
   for (const json& f : section.at("files")) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f.get<std::string>())) << f;
   }
