@@ -1,6 +1,7 @@
 #include <memory>
 
 #include "solver/analysis/analysis.h"
+#include "solver/analysis/clearance_analysis.h"
 #include "solver/analysis/error_indicator_analysis.h"
 #include "solver/analysis/fill_profile_analysis.h"
 #include "solver/analysis/ftle_analysis.h"
@@ -30,6 +31,9 @@ std::vector<std::unique_ptr<Analysis>> make_analyses(const scene::Scene& scene,
     auto m = std::make_unique<MixingAnalysis>(scene, sim);
     mixing = m.get();
     list.push_back(std::move(m));
+  }
+  if (is_extruder(scene.geometry.element) && a.value("clearances", true)) {
+    list.push_back(std::make_unique<ClearanceAnalysis>(scene, sim));
   }
   FtleAnalysis* ftle = nullptr;
   if (a.value("ftle_window_s", 0.0) > 0) {

@@ -39,7 +39,7 @@ void MixingAnalysis::at_output(const sph::Simulation& sim) {
   const sph::Particles fluid = fluid_positions(sim.particles());
   const std::vector<std::uint32_t> slot = fluid_slots(sim.particles());
   sph::NeighbourGrid grid;
-  grid.build(fluid, sim.domain(), inclusive_radius(length_m_));
+  grid.build(fluid, sim.domain(), mixing_search_radius(length_m_));
   // Bit 0: Volume One, bit 1: Volume Two (each U = 2: the volume and the rest, section 4).
   std::vector<std::uint8_t> member(slot.size());
   for (std::size_t i = 0; i < slot.size(); ++i) {

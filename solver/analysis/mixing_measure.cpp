@@ -8,8 +8,20 @@
 namespace twinmix::analysis {
 namespace {
 
-// Relative widening of the search radius so that pairs at exactly L are inside.
-constexpr double kRadiusTieTolerance = 1e-9;
+// A pair within kTieBand L of r = L is a tie (a lattice puts many pairs there, docs/analysis.md)
+// and counts half, whatever the rounding of its positions: the mean of counting it in and out.
+constexpr double kTieBand = 1e-6;
+constexpr double kTieWeight = 0.5;
+
+// The weight of a neighbour at squared distance r2 for a grid of radius L (1 + kTieBand).
+struct PairWeight {
+  double inner2;  // (L (1 - kTieBand))^2
+  explicit PairWeight(const sph::NeighbourGrid& grid) {
+    const double length = grid.radius() / (1 + kTieBand);
+    inner2 = std::pow(length * (1 - kTieBand), 2);
+  }
+  double operator()(double r2) const { return r2 < inner2 ? 1.0 : kTieWeight; }
+};
 
 void check_field(const ColourField& field, std::size_t n) {
   if (field.colours < 2) throw std::invalid_argument("mixing measure: needs at least two colours");
@@ -52,7 +64,7 @@ std::vector<double> global_unit_ratio(const ColourField& field) {
   return unit_ratio(counts);
 }
 
-double inclusive_radius(double length_m) { return length_m * (1 + kRadiusTieTolerance); }
+double mixing_search_radius(double length_m) { return length_m * (1 + kTieBand); }
 
 std::vector<double> local_mixing(const sph::Particles& ps, const sph::NeighbourGrid& grid,
                                  const ColourField& field, const std::vector<std::uint32_t>& at) {
@@ -60,6 +72,7 @@ std::vector<double> local_mixing(const sph::Particles& ps, const sph::NeighbourG
   const std::vector<double> s_g = global_unit_ratio(field);
   const double m_min = mixing_minimum(s_g);
   std::vector<double> m(at.size());
+  const PairWeight weight(grid);
 #pragma omp parallel
   {
     std::vector<double> counts(field.colours);
@@ -68,8 +81,8 @@ std::vector<double> local_mixing(const sph::Particles& ps, const sph::NeighbourG
       const std::size_t i = at[k];
       std::fill(counts.begin(), counts.end(), 0.0);
       counts[field.colour[i]] = 1;  // the sub-region is centred on the particle itself
-      grid.for_each_neighbour(ps, i, [&](std::size_t j, double, double, double, double) {
-        counts[field.colour[j]] += 1;
+      grid.for_each_neighbour(ps, i, [&](std::size_t j, double, double, double, double r2) {
+        counts[field.colour[j]] += weight(r2);
       });
       m[k] = mixing_value(counts, s_g, m_min);
     }
@@ -100,20 +113,22 @@ std::vector<VolumeMixing> local_mixing_volumes(const sph::Particles& ps,
     if (member[i]) any.push_back(static_cast<std::uint32_t>(i));
   }
   std::vector<std::vector<double>> m(volumes, std::vector<double>(n));
+  const PairWeight weight(grid);
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::size_t a = 0; a < any.size(); ++a) {
     const std::size_t i = any[a];
-    int in[kMaxVolumes] = {};
-    int total = 1;  // the particle itself
+    double in[kMaxVolumes] = {};
+    double total = 1;  // the particle itself
     for (int k = 0; k < volumes; ++k) in[k] = (member[i] >> k) & 1;
-    grid.for_each_neighbour(ps, i, [&](std::size_t j, double, double, double, double) {
-      ++total;
+    grid.for_each_neighbour(ps, i, [&](std::size_t j, double, double, double, double r2) {
+      const double w = weight(r2);
+      total += w;
       const std::uint8_t bits = member[j];
-      for (int k = 0; k < volumes; ++k) in[k] += (bits >> k) & 1;
+      for (int k = 0; k < volumes; ++k) in[k] += w * ((bits >> k) & 1);
     });
     for (int k = 0; k < volumes; ++k) {
       if (!((member[i] >> k) & 1)) continue;
-      const double counts[2] = {double(total - in[k]), double(in[k])};
+      const double counts[2] = {total - in[k], in[k]};
       m[k][i] = mixing_value(counts, s_g[k], m_min[k]);
     }
   }
@@ -135,7 +150,7 @@ double ordered_mean(const std::vector<double>& values) {
 double mean_mixing(const sph::Particles& ps, const sph::Domain& domain, const ColourField& field,
                    const std::vector<std::uint32_t>& at, double length_m) {
   sph::NeighbourGrid grid;
-  grid.build(ps, domain, inclusive_radius(length_m));
+  grid.build(ps, domain, mixing_search_radius(length_m));
   return ordered_mean(local_mixing(ps, grid, field, at));
 }
 

@@ -37,12 +37,14 @@ inline double mixing_value(const std::vector<double>& local_counts,
 // The unit global ratio s_g of eq. (8) over every particle of the field.
 std::vector<double> global_unit_ratio(const ColourField& field);
 
-// The grid radius that makes "within L" inclusive: lattice pairs at exactly L count whatever the
-// rounding of their positions.
-double inclusive_radius(double length_m);
+// The grid radius of the sub-regions of radius L: L widened by a relative 1e-6, the band in which
+// a pair is a tie at r = L and counts half, whatever the rounding of its positions (a lattice
+// at L = 3 dp puts 30 of a particle's 122 neighbours there).
+double mixing_search_radius(double length_m);
 
-// M at each particle listed in `at` (indices into `ps`), from the particles within the grid's
-// radius of it, itself included, periodic images found by the grid. `ps` and `field` hold the
+// M at each particle listed in `at` (indices into `ps`), from the particles within L of it
+// (grid built with mixing_search_radius(L); ties count half), itself included, periodic images
+// found by the grid. `ps` and `field` hold the
 // same particles in the same order; the grid was built on `ps`. Each particle gathers its own
 // counts, so the result does not depend on the number of threads.
 std::vector<double> local_mixing(const sph::Particles& ps, const sph::NeighbourGrid& grid,

@@ -232,6 +232,10 @@ std::vector<Parameter> declare() {
              "Length scale L of the mixing measure in mm, the same at every resolution (the "
              "paper's is 2h at dp 0.75 mm = 2.25 mm); 0 = mixing_length_over_h x h",
              analysis("mixing_length_mm")),
+      boolean("analysis.clearances", true,
+              "Record the fluid in the tip clearances and the intermeshing gap, and the fluid "
+              "changing bore (docs/analysis.md, \"Clearances\")",
+              analysis("clearances")),
       number("analysis.ftle_window_s", 0, 0, 1e4, "s",
              "FTLE window T (eqs. 9-14); 0 = no FTLE", analysis("ftle_window_s")),
       {"analysis.sections_z_mm", ValueKind::NumberList, json::array(), -1e4, 1e4, {}, "mm",

@@ -24,7 +24,7 @@ TEST(Determinism, MixingAndFtleDoNotDependOnThreads) {
     dx[i] = 0.3 * std::sin(300 * y) * dp, dy[i] = 0.2 * std::cos(200 * x) * dp, dz[i] = 0;
   }
   sph::NeighbourGrid grid;
-  grid.build(l.particles, l.domain, analysis::inclusive_radius(radius));
+  grid.build(l.particles, l.domain, analysis::mixing_search_radius(radius));
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   const auto m1 = analysis::local_mixing_volumes(l.particles, grid, member, 2);

@@ -65,7 +65,7 @@ TEST(MixingMeasure, MatchesBruteForceWithPeriodicImages) {
   const ColourField f = half_slab(ps, 6 * kDp);
   const std::vector<std::uint32_t> at = with_colour(f, 1);
   sph::NeighbourGrid grid;
-  grid.build(ps, l.domain, analysis::inclusive_radius(kL));
+  grid.build(ps, l.domain, analysis::mixing_search_radius(kL));
   const std::vector<double> m = analysis::local_mixing(ps, grid, f, at);
 
   double n1 = 0;
@@ -84,6 +84,49 @@ TEST(MixingMeasure, MatchesBruteForceWithPeriodicImages) {
     const double expected = ((c0 * g0 + c1 * g1) / std::hypot(c0, c1) - m_min) / (1 - m_min);
     ASSERT_NEAR(m[k], expected, 1e-12) << "particle " << i;
   }
+}
+
+// <M> on a lattice with L = 3 dp, where 30 of every particle's 122 neighbours sit exactly at L:
+// ties count half, so <M> does not depend on how their positions round, and lies between the
+// values of counting them all in and all out (0.125 against 0.112 for the paper's Volume One at
+// dp 3 mm, issue 21).
+double brute_force_mean(const test_lattice::Lattice& l, const ColourField& f,
+                        const std::vector<std::uint32_t>& at, double tie_weight) {
+  const sph::Particles& ps = l.particles;
+  double n1 = 0;
+  for (auto c : f.colour) n1 += c;
+  const double norm = std::hypot(ps.size() - n1, n1);
+  const double g0 = (ps.size() - n1) / norm, g1 = n1 / norm, m_min = std::min(g0, g1);
+  double sum = 0;
+  for (std::uint32_t i : at) {
+    double c0 = 0, c1 = 0;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+      const double dx = l.domain.wrap_delta(0, ps.x[i] - ps.x[j]);
+      const double dy = l.domain.wrap_delta(1, ps.y[i] - ps.y[j]);
+      const double dz = l.domain.wrap_delta(2, ps.z[i] - ps.z[j]);
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double w = r < kL * (1 - 1e-9) ? 1.0 : r <= kL * (1 + 1e-9) ? tie_weight : 0.0;
+      (f.colour[j] ? c1 : c0) += w;
+    }
+    sum += ((c0 * g0 + c1 * g1) / std::hypot(c0, c1) - m_min) / (1 - m_min);
+  }
+  return sum / double(at.size());
+}
+
+TEST(MixingMeasure, TiesAtLCountHalfWhateverTheirRounding) {
+  ASSERT_NEAR(kL, 3 * kDp, 1e-15);
+  test_lattice::Lattice l = test_lattice::cube(12, kDp, {true, true, true});
+  const ColourField f = half_slab(l.particles, 6 * kDp);
+  const std::vector<std::uint32_t> at = with_colour(f, 1);
+  const double exact = analysis::mean_mixing(l.particles, l.domain, f, at, kL);
+  // Every position moved by up to 1e-9 dp: the ties round either way, <M> does not move.
+  test_lattice::Lattice rounded = test_lattice::cube(12, kDp, {true, true, true}, 1e-9);
+  EXPECT_NEAR(analysis::mean_mixing(rounded.particles, rounded.domain, f, at, kL), exact, 1e-12);
+  EXPECT_NEAR(exact, brute_force_mean(l, f, at, 0.5), 1e-12);
+  const double in = brute_force_mean(l, f, at, 1.0), out = brute_force_mean(l, f, at, 0.0);
+  EXPECT_GT(std::abs(in - out), 0.005) << "ties matter on this lattice";
+  EXPECT_GT(exact, std::min(in, out));
+  EXPECT_LT(exact, std::max(in, out));
 }
 
 TEST(MixingMeasure, SegregatedLatticeIsSmallAndOnlyNearTheInterface) {
@@ -205,7 +248,7 @@ TEST(MixingMeasure, SeveralVolumesInOnePassEqualOneAtATime) {
     member[i] = static_cast<std::uint8_t>(one.colour[i] | (two.colour[i] << 1));
   }
   sph::NeighbourGrid grid;
-  grid.build(l.particles, l.domain, analysis::inclusive_radius(kL));
+  grid.build(l.particles, l.domain, analysis::mixing_search_radius(kL));
   const auto both = analysis::local_mixing_volumes(l.particles, grid, member, 2);
   ASSERT_EQ(both.size(), 2u);
   const ColourField* fields[2] = {&one, &two};

@@ -65,8 +65,11 @@ json run(const scene::Scene& sc, const std::string& out_dir, std::vector<double>
 TEST(Pipeline, NoAnalysisAskedMeansOnlyTheErrorIndicators) {
   sph::Simulation sim(scene_with(json::object(), "channel"), flow_box());
   EXPECT_EQ(analysis::make_analyses(scene_with(json::object(), "channel"), sim).size(), 1u);
-  EXPECT_EQ(analysis::make_analyses(scene_with({{"mixing", false}}), sim).size(), 1u);
-  EXPECT_EQ(analysis::make_analyses(scene_with(json::object()), sim).size(), 2u);  // + mixing
+  EXPECT_EQ(
+      analysis::make_analyses(scene_with({{"mixing", false}, {"clearances", false}}), sim).size(),
+      1u);
+  // An extruder's defaults: + mixing and the clearances.
+  EXPECT_EQ(analysis::make_analyses(scene_with(json::object()), sim).size(), 3u);
 }
 
 TEST(Pipeline, MixingLengthInMillimetresOverridesTheMultipleOfH) {
