@@ -11,17 +11,20 @@
 
 namespace twinmix::orchestrator {
 
-// Verdicts. "inconclusive": the runs exist but cannot decide (e.g. <M> never reached the threshold
-// the claim is about within the tier's simulated time); "not run": a study or run is missing,
-// unfinished, failed or unstable.
+// Verdicts. "inconclusive": the runs exist but cannot decide (shorter than the claim's minimum
+// window, a level of <M> at another L than the paper's, an ordering within its slack, or <M>
+// never reached the threshold the claim is about); "not run": a study or run is missing,
+// unfinished, failed or unstable, or the runs lack the figure the claim reads.
 inline constexpr const char* kVerdictHolds = "holds";
 inline constexpr const char* kVerdictFails = "fails";
 inline constexpr const char* kVerdictInconclusive = "inconclusive";
 inline constexpr const char* kVerdictNotRun = "not run";
 
-// {"tier": T, "claims": [{"id", "claim", "figure", "study", "paper", "tolerance", "measured"
-// (object of numbers), "summary" (the numbers as text), "verdict", "note"}, ...],
-//  "counts": {"holds": n, ...}}. Uses the latest study of each name submitted at `tier`.
+// {"tier": T, "claims": [{"id", "claim", "figure", "study", "study_ids", "paper", "tolerance",
+// "min_window_s", "shortest_run_s", "max_density_deviation", "max_particles_inside_solid",
+// "beyond_paper_density", "measured" (object of numbers), "summary" (the numbers as text),
+// "verdict", "note"}, ...], "counts": {"holds": n, ...}, "study_wall_seconds"}. Uses the latest
+// study of each name submitted at `tier`.
 nlohmann::json evaluate_trends(const Store& store, const std::string& tier);
 
 // The convergence study at `tier`: for each resolution, the largest difference from the finest

@@ -260,9 +260,16 @@ async function loadTrends(id) {
   const claims = body.claims || body.trends || [];
   if (!Array.isArray(claims) || !claims.length) { el.textContent = 'No published claim concerns this study.'; return; }
   el.classList.remove('muted');
-  el.innerHTML = `<table><thead><tr><th>claim</th><th>figure</th><th>paper</th><th>measured</th><th>verdict</th></tr></thead><tbody>${
+  // Beside each verdict: its tolerance and minimum window, and the largest density deviation and
+  // most fluid particles inside a solid of the runs it rests on (docs/trends.md, "Rules").
+  const basis = (c) => (typeof c.max_density_deviation === 'number'
+    ? `${(100 * c.max_density_deviation).toPrecision(3)} %` : '-')
+    + (typeof c.max_particles_inside_solid === 'number' ? `, ${c.max_particles_inside_solid}` : '');
+  el.innerHTML = `<table><thead><tr><th>claim</th><th>figure</th><th>paper</th><th>tolerance</th><th>min window s</th><th>measured</th><th>density, inside solids</th><th>verdict</th></tr></thead><tbody>${
     claims.map((c) => `<tr><td>${esc(c.claim ?? c.id)}</td><td>${esc(c.figure)}</td><td>${esc(c.paper ?? c.expected)}</td>
-      <td>${esc(c.summary || (typeof c.measured === 'object' ? JSON.stringify(c.measured) : c.measured))}</td>
+      <td>${esc(c.tolerance ?? '')}</td><td>${esc(typeof c.min_window_s === 'number' ? c.min_window_s.toPrecision(3) : '')}</td>
+      <td>${esc(c.summary || (typeof c.measured === 'object' ? JSON.stringify(c.measured) : c.measured))}${c.note ? ` <span class="muted">(${esc(c.note)})</span>` : ''}</td>
+      <td class="${c.beyond_paper_density ? 'warn' : ''}">${esc(basis(c))}</td>
       <td class="verdict-${esc(String(c.verdict).replace(/\s+/g, '-'))}">${esc(c.verdict)}</td></tr>`).join('')}</tbody></table>`;
 }
 
