@@ -32,6 +32,11 @@ int int_flag(const Args& args, const std::string& flag, int fallback, int low, i
   return int(value);
 }
 
+int threads_flag(const Args& args) {
+  constexpr int kMaxThreads = 1024;
+  return has_flag(args, "--threads") ? int_flag(args, "--threads", 1, 1, kMaxThreads) : 0;
+}
+
 double number_flag(const Args& args, const std::string& flag, double fallback, double low,
                    double high) {
   const std::string text = flag_value(args, flag, "");

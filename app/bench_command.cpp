@@ -164,9 +164,9 @@ BenchOptions parse_options(const Args& args) {
   // The step alone: no analysis, no snapshots.
   o.scene["analysis"] = {{"mixing", false}};
   o.dp_mm = parse_list(flag_value(args, "--dp", "3,1.5,0.75"));
-  o.steps = std::stoi(flag_value(args, "--steps", "20"));
-  o.repeats = std::stoi(flag_value(args, "--repeats", "3"));
-  o.threads = std::stoi(flag_value(args, "--threads", "0"));
+  o.steps = int_flag(args, "--steps", 20, 1, 1000000);
+  o.repeats = int_flag(args, "--repeats", 3, 1, 1000);
+  o.threads = threads_flag(args);
   if (o.steps < 1 || o.repeats < 1) throw std::invalid_argument("--steps and --repeats must be >= 1");
   return o;
 }

@@ -29,6 +29,9 @@ bool has_flag(const Args& args, const std::string& flag);
 std::string flag_value(const Args& args, const std::string& flag, const std::string& fallback);
 // The integer after `flag` (or `fallback`), whole and within [low, high]; throws naming the flag.
 int int_flag(const Args& args, const std::string& flag, int fallback, int low, int high);
+// --threads N: N in [1, 1024] when given (0 and negative numbers are refused), 0 (every core)
+// when absent.
+int threads_flag(const Args& args);
 // The finite number after `flag` (or `fallback`), within [low, high]; throws naming the flag.
 double number_flag(const Args& args, const std::string& flag, double fallback, double low,
                    double high);

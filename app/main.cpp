@@ -1,13 +1,16 @@
 // twinmix: SPH of twin-screw extruders, and the parameter-study service around it.
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "app/commands.h"
+#include "orchestrator/provenance.h"
+#include "orchestrator/run_identity.h"
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: twinmix COMMAND [ARGS]
+constexpr const char* kUsage = R"(usage: twinmix COMMAND [ARGS]    (twinmix --version: the build)
 
 commands:
   validate CASE [--dp MM] [--wall adami|monaghan|both] [--json] [--threads N]
@@ -51,9 +54,26 @@ int main(int argc, char** argv) {
       {"serve", serve_command},
       {"bench", bench_command},
   };
+  if (argc >= 2 && std::string(argv[1]) == "--version") {
+    // The build's provenance, as every result records it (git commit, build flags, compiler,
+    // library versions, model version).
+    nlohmann::json version = twinmix::orchestrator::orchestrator_provenance();
+    version["model_version"] = twinmix::orchestrator::model_version();
+    std::cout << "twinmix " << version.value("git_commit", std::string("unknown")).substr(0, 12)
+              << (version.value("git_dirty", false) ? "-dirty" : "") << " ("
+              << version["model_version"].get<std::string>() << ")\n"
+              << version.dump(2) << "\n";
+    return 0;
+  }
   if (argc < 2 || commands.find(argv[1]) == commands.end()) {
+    const std::string word = argc < 2 ? "" : argv[1];
+    if (word == "--help") {
+      std::cerr << kUsage;
+      return 0;
+    }
+    if (!word.empty()) std::cerr << "twinmix: unknown command '" << word << "'\n";
     std::cerr << kUsage;
-    return argc < 2 ? 2 : (std::string(argv[1]) == "--help" ? 0 : 2);
+    return 2;
   }
   const Args args(argv + 2, argv + argc);
   try {

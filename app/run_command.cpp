@@ -42,7 +42,7 @@ int run_command(const Args& args) {
   }
   const std::string out_dir = flag_value(args, "--out", "");
   if (out_dir.empty()) throw std::invalid_argument("--out DIR is required");
-  const int threads = std::stoi(flag_value(args, "--threads", "0"));
+  const int threads = threads_flag(args);
   if (threads > 0) omp_set_num_threads(threads);
   const std::string progress = flag_value(args, "--progress", "bar");
   if (progress != "bar" && progress != "jsonl") throw std::invalid_argument("--progress must be bar or jsonl");

@@ -35,6 +35,7 @@ constexpr const char* kUsage =
     "                     [--slurm-poll-s S] [--checkpoint-every-s WALL_S (default 600)]\n"
     "                     [--memory-limit-mb MB (local workers; default none)]\n"
     "                     [--keep-alive-requests R (requests per connection; default 1)]\n"
+    "                     [--max-event-streams S (open /api/events at once; default H / 2)]\n"
     "  Binding to an address other than loopback requires --token; mutating requests then need\n"
     "  'Authorization: Bearer T'. --web defaults to the web/ folder of the source tree.\n";
 
@@ -77,6 +78,8 @@ int serve_command(const Args& args) {
       int_flag(args, "--http-threads", int(orc::HttpOptions::kDefaultThreads), 1, 4096));
   http.keep_alive_max_requests = std::size_t(int_flag(
       args, "--keep-alive-requests", int(orc::HttpOptions::kDefaultKeepAliveMaxRequests), 1, 1000000));
+  http.max_event_streams =
+      std::size_t(int_flag(args, "--max-event-streams", int(http.threads / 2), 1, 4096));
   http.trends = orc::trends_for_study;
 
   // Signals are taken by sigwait() on this thread only; every thread started below inherits

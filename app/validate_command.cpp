@@ -11,6 +11,7 @@ namespace twinmix::app {
 
 int validate_command(const Args& args) {
   if (args.empty() || !validation::is_case(args[0])) {
+    if (!args.empty()) std::cerr << "twinmix validate: unknown case '" << args[0] << "'\n";
     std::cerr << "usage: twinmix validate poiseuille|couette|taylor-couette|annulus [--dp MM] "
                  "[--wall adami|monaghan|both] [--json] [--threads N]\n";
     return 2;
@@ -21,10 +22,10 @@ int validate_command(const Args& args) {
   if (wall != "adami" && wall != "monaghan" && wall != "both") {
     throw std::invalid_argument("--wall must be adami, monaghan or both");
   }
-  const int threads = std::stoi(flag_value(args, "--threads", "0"));
+  const int threads = threads_flag(args);
   if (threads > 0) omp_set_num_threads(threads);
   std::vector<double> ladder = validation::default_ladder(name);
-  if (has_flag(args, "--dp")) ladder = {std::stod(flag_value(args, "--dp", ""))};
+  if (has_flag(args, "--dp")) ladder = {number_flag(args, "--dp", 0, 1e-4, 100)};
   const std::vector<std::string> models =
       wall == "both" ? std::vector<std::string>{"adami", "monaghan"} : std::vector<std::string>{wall};
 

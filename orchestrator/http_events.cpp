@@ -1,5 +1,7 @@
 #include "orchestrator/http_events.h"
 
+#include "orchestrator/http_errors.h"
+
 #include <memory>
 #include <thread>
 
@@ -11,6 +13,7 @@ namespace {
 using nlohmann::json;
 
 constexpr std::size_t kEventsPerBatch = 200;
+constexpr int kRetryAfter_s = 5;
 
 const char* kind_name(SchedulerEvent::Kind kind) {
   switch (kind) {
@@ -87,6 +90,16 @@ void EventHub::close() {
   changed_.notify_all();
 }
 
+bool EventHub::try_open(std::size_t limit) {
+  std::size_t now = open_.load();
+  while (now < limit) {
+    if (open_.compare_exchange_weak(now, now + 1)) return true;
+  }
+  return false;
+}
+
+void EventHub::release() { open_.fetch_sub(1); }
+
 bool EventHub::closed() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return closed_;
@@ -102,8 +115,14 @@ EventHub::Snapshot EventHub::wait(std::uint64_t since, std::chrono::milliseconds
   return out;
 }
 
-void serve_events(const Store& store, const EventHub& hub, const httplib::Request& req,
-                  httplib::Response& res) {
+void serve_events(const Store& store, EventHub& hub, const httplib::Request& req,
+                  httplib::Response& res, std::size_t max_streams) {
+  if (!hub.try_open(max_streams)) {
+    res.set_header("Retry-After", std::to_string(kRetryAfter_s));
+    return send_error(res, 503,
+                      "too many event streams open (" + std::to_string(max_streams) +
+                          "); retry later or poll /api/studies");
+  }
   auto state = std::make_shared<StreamState>();
   state->last_event_id = parse_event_id(req.has_param("after") ? req.get_param_value("after")
                                                                : req.get_header_value("Last-Event-ID"));
@@ -135,7 +154,8 @@ void serve_events(const Store& store, const EventHub& hub, const httplib::Reques
         if (!sink.write(text.data(), text.size())) return false;
         std::this_thread::sleep_for(EventHub::kMinBatchInterval);
         return true;
-      });
+      },
+      [&hub](bool) { hub.release(); });
 }
 
 }  // namespace twinmix::orchestrator

@@ -5,6 +5,8 @@
 // run. A stream sends at most one batch per kMinBatchInterval and a comment line as heartbeat.
 #pragma once
 
+#include <atomic>
+
 #include <httplib.h>
 
 #include <chrono>
@@ -32,6 +34,12 @@ class EventHub {
   void close();
   bool closed() const;
 
+  // Counts the open streams: try_open() admits one more while fewer than `limit` are open;
+  // every admitted stream calls release() once when it ends.
+  bool try_open(std::size_t limit);
+  void release();
+  std::size_t open_streams() const { return open_.load(); }
+
   struct Snapshot {
     std::uint64_t seq = 0;
     std::vector<nlohmann::json> progress;  // the latest progress of each run changed after `since`
@@ -45,12 +53,13 @@ class EventHub {
   mutable std::condition_variable changed_;
   std::uint64_t seq_ = 0;
   bool closed_ = false;
+  std::atomic<std::size_t> open_{0};
   std::map<std::string, std::pair<std::uint64_t, nlohmann::json>> latest_;  // by run id
 };
 
 // GET /api/events[?after=EVENT_ID]: a text/event-stream that lasts until the client goes or the
-// hub closes.
-void serve_events(const Store& store, const EventHub& hub, const httplib::Request& req,
-                  httplib::Response& res);
+// hub closes; 503 with Retry-After when `max_streams` are open already.
+void serve_events(const Store& store, EventHub& hub, const httplib::Request& req,
+                  httplib::Response& res, std::size_t max_streams);
 
 }  // namespace twinmix::orchestrator

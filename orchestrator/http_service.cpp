@@ -101,6 +101,15 @@ void HttpService::routes() {
   server_.set_pre_routing_handler([this](const Request& req, Response& res) {
     apply_cors(req, res, options_.cors_origin);
     res.set_header("X-Content-Type-Options", "nosniff");
+    // A body must declare its length: cpp-httplib 0.11 applies the body limit to Content-Length
+    // only, and reads a chunked body whole. Refused before any of it is read (issue 22).
+    if (is_mutating(req.method) && req.has_header("Transfer-Encoding")) {
+      res.set_header("Connection", "close");
+      send_error(res, 411,
+                 "request bodies need a Content-Length (chunked transfer encoding is refused); "
+                 "the limit is " + std::to_string(options_.max_body_bytes) + " bytes");
+      return httplib::Server::HandlerResponse::Handled;
+    }
     if (is_mutating(req.method) && !has_bearer_token(req, options_.token)) {
       res.set_header("WWW-Authenticate", "Bearer");
       send_error(res, 401, default_error_message(401));
@@ -152,7 +161,9 @@ void HttpService::routes() {
   server_.Get(R"(/api/runs/([^/]+)/curves)",
               [this](const Request& req, Response& res) { curves(req, res); });
   server_.Get("/api/events", [this](const Request& req, Response& res) {
-    serve_events(reader(), events_, req, res);
+    serve_events(reader(), events_, req, res,
+                 options_.max_event_streams ? options_.max_event_streams
+                                            : std::max<std::size_t>(1, options_.threads / 2));
   });
   server_.Options(R"(/api/.*)", [this](const Request&, Response& res) {
     res.status = options_.cors_origin.empty() ? 404 : 204;

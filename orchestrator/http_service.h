@@ -43,6 +43,10 @@ struct HttpOptions {
   std::string cors_origin;     // empty: no CORS headers
   std::size_t max_body_bytes = kDefaultMaxBodyBytes;
   std::size_t threads = kDefaultThreads;
+  // Event streams open at once (each holds a thread for as long as its client stays); beyond it
+  // a new stream gets 503 with Retry-After, so that the other endpoints keep their threads.
+  // 0: half the threads.
+  std::size_t max_event_streams = 0;
   // Read-only connections the handlers read through (WAL: never blocked by the scheduler's
   // writes, nor by each other), each with the answers it gave while the database was unchanged;
   // 0 reads through the writing Store, and keeps no answers.

@@ -33,6 +33,35 @@ json kneading_study() {
     "axes": {"geometry.stagger_deg": [60]}})");
 }
 
+// The flags every command shares (issue 22): --version is the build's provenance; an unknown
+// command or validation case is named; --threads takes a positive integer or is refused.
+TEST(Cli, VersionUnknownWordsAndStrictThreads) {
+  TempDir dir;
+  const auto version = run_program(dir, {kTwinmix, "--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find(TWINMIX_MODEL_VERSION), std::string::npos) << version.out;
+  const json record = json::parse(version.out.substr(version.out.find('{')));
+  EXPECT_EQ(record["model_version"], TWINMIX_MODEL_VERSION);
+  EXPECT_EQ(record["git_commit"].get<std::string>().size(), 40u);
+  EXPECT_TRUE(record["versions"].contains("sqlite"));
+
+  const auto unknown = run_program(dir, {kTwinmix, "frobnicate"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown command 'frobnicate'"), std::string::npos) << unknown.err;
+  const auto no_case = run_program(dir, {kTwinmix, "validate", "nosuch"});
+  EXPECT_EQ(no_case.exit_code, 2);
+  EXPECT_NE(no_case.err.find("unknown case 'nosuch'"), std::string::npos) << no_case.err;
+
+  write_text(dir / "scene.json", R"({"geometry": {"element": "channel"}})");
+  for (const std::string threads : {"0", "-2", "abc", "2x"}) {
+    const auto r = run_program(dir, {kTwinmix, "run", dir / "scene.json", "--out", dir / "out",
+                                     "--threads", threads});
+    EXPECT_EQ(r.exit_code, 1) << threads;
+    EXPECT_NE(r.err.find("--threads needs an integer in [1, 1024]"), std::string::npos)
+        << threads << ": " << r.err;
+  }
+}
+
 TEST(StudyCommand, InvalidStudyIsRefusedWholeAndTheDatabaseIsUnchanged) {
   TempDir dir;
   const std::string db = dir / "s.db";

@@ -1,7 +1,16 @@
 // Security of the HTTP service: the bearer token on mutating requests, loopback-only without a
 // token, the body limit (413), static files only from web/ (no traversal, no package folders)
 // and no CORS headers unless an origin is configured.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+#include <vector>
 
 #include "orchestrator/http_security.h"
 #include "orchestrator/http_static.h"
@@ -74,6 +83,103 @@ TEST(HttpSecurity, BodiesOverTheLimitAre413) {
   EXPECT_EQ(r->status, 413);
   EXPECT_EQ(body_json(r)["error"]["status"], 413);
   EXPECT_EQ(c.Get("/api/health")->status, 200);
+}
+
+// A raw loopback connection, for requests httplib's client would not send as they are.
+struct RawConnection {
+  int fd = -1;
+  explicit RawConnection(int port) {
+    fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    timeval timeout{10, 0};
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) ::close(fd), fd = -1;
+  }
+  ~RawConnection() {
+    if (fd >= 0) ::close(fd);
+  }
+  bool send_all(const std::string& text) const {
+    std::size_t sent = 0;
+    while (sent < text.size()) {
+      const ssize_t n = ::send(fd, text.data() + sent, text.size() - sent, MSG_NOSIGNAL);
+      if (n <= 0) return false;
+      sent += std::size_t(n);
+    }
+    return true;
+  }
+  std::string receive_some() const {
+    char buffer[4096];
+    const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
+    return n > 0 ? std::string(buffer, std::size_t(n)) : std::string();
+  }
+};
+
+std::size_t resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * std::size_t(::sysconf(_SC_PAGESIZE));
+}
+
+TEST(HttpSecurity, AChunkedBodyIsRefusedBeforeItIsRead) {
+  HttpOptions options;
+  options.max_body_bytes = 4096;
+  ServiceFixture f(options);
+  const std::size_t before = resident_bytes();
+  RawConnection raw(f.service->port());
+  ASSERT_GE(raw.fd, 0);
+  ASSERT_TRUE(raw.send_all("POST /api/studies HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                           "Content-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n"));
+  // The answer comes after the headers alone, before any byte of the body.
+  const std::string answer = raw.receive_some();
+  EXPECT_EQ(answer.rfind("HTTP/1.1 411", 0), 0u) << answer;
+  EXPECT_NE(answer.find("Content-Length"), std::string::npos);
+  // Then 64 MB of chunks: the connection is closed, nothing of it is kept.
+  const std::string chunk = "100000\r\n" + std::string(0x100000, 'x') + "\r\n";
+  for (int i = 0; i < 64 && raw.send_all(chunk); ++i) {
+  }
+  const std::size_t growth = resident_bytes() > before ? resident_bytes() - before : 0;
+  EXPECT_LT(growth, std::size_t(16) << 20) << "the server kept part of the body";
+  EXPECT_EQ(f.client().Get("/api/health")->status, 200);
+}
+
+TEST(HttpSecurity, IdleEventStreamsBeyondTheCapGet503AndHealthStaysQuick) {
+  HttpOptions options;
+  options.threads = 32;
+  options.max_event_streams = 8;
+  ServiceFixture f(options);
+  std::vector<std::unique_ptr<RawConnection>> idle;
+  int refused = 0;
+  for (int i = 0; i < 200; ++i) {
+    idle.push_back(std::make_unique<RawConnection>(f.service->port()));
+    ASSERT_GE(idle.back()->fd, 0);
+    ASSERT_TRUE(idle.back()->send_all("GET /api/events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n"));
+    if (i == 7) {  // the first eight are streaming before the ninth asks
+      for (int wait = 0; wait < 500 && f.service->events().open_streams() < 8; ++wait) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    }
+    if (i >= 8) {  // past the cap: 503 with Retry-After at once (the first 8 stream and are left idle)
+      const std::string answer = idle.back()->receive_some();
+      refused += answer.rfind("HTTP/1.1 503", 0) == 0 && answer.find("Retry-After: 5") != std::string::npos;
+    }
+  }
+  EXPECT_EQ(refused, 192);
+  EXPECT_EQ(f.service->events().open_streams(), 8u);
+  auto c = f.client();
+  double best_ms = 1e9;
+  for (int i = 0; i < 5; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = c.Get("/api/health");
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 200);
+    best_ms = std::min(best_ms, ms);
+  }
+  EXPECT_LT(best_ms, 100) << "with 200 idle event-stream connections open";
 }
 
 TEST(HttpSecurity, StaticFilesComeOnlyFromTheWebFolder) {

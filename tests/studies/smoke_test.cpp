@@ -37,8 +37,8 @@ bool holds(const json& report, const std::string& id) {
   return verdict(report, id).rfind(kVerdictHolds, 0) == 0;
 }
 
-// fig09, the pitch sweep (fig10) and the kneading-gap sweep (fig12): every claim that holds at the
-// smoke tier (docs/trends.md, "Measured: smoke tier") belongs to one of them.
+// fig09, the pitch sweep (fig10) and the kneading-gap sweep (fig12): the claims that hold at the
+// smoke tier (docs/trends.md, "Measured: smoke tier") are theirs.
 TEST(SmokeStudies, Fig09ThePitchAndTheKneadingGapSweepsRunAndTheClaimsThatHoldHold) {
   testing::TempDir dir;
   const std::string db = dir / "smoke.db";
@@ -48,27 +48,30 @@ TEST(SmokeStudies, Fig09ThePitchAndTheKneadingGapSweepsRunAndTheClaimsThatHoldHo
 
   const Store store(db, Store::Access::ReadOnly);
   const json report = evaluate_trends(store, "smoke");
-  // Every claim of these studies alone was evaluated on completed runs.
+  // Every claim of these studies alone was evaluated on completed runs: decided, or inconclusive
+  // for a stated reason (a window, L, a slack), never "not run".
   for (const auto& row : report["claims"]) {
     const std::string study = row["study"];
     if (study == "fig09" || study == "fig10" || study == "fig12") {
       EXPECT_NE(row["verdict"], kVerdictNotRun) << row.dump();
+      if (row["verdict"] == kVerdictInconclusive) {
+        EXPECT_FALSE(row["note"].get<std::string>().empty()) << row.dump();
+      }
+      EXPECT_TRUE(row["max_density_deviation"].is_number()) << row.dump();
     }
   }
-  // What even 3 mm particles resolve: the kneading block mixes axially faster than across, and
-  // the right-handed screw conveys toward +z.
-  EXPECT_TRUE(holds(report, "kneading_axial_dominant")) << verdict(report, "kneading_axial_dominant");
-  EXPECT_TRUE(holds(report, "screws_convey_plus_z")) << verdict(report, "screws_convey_plus_z");
-  // Not asserted: the peak-speed ratio (kneading_speed_3x_screw) sits inside its own noise at
-  // this tier. The kneading section's peak is one particle's speed; the same build gave ratios
-  // 1.93 and 2.70 (kneading 18.8 and 25.9 mm/s) for time.cfl 0.5 and 0.499, against the claim's
-  // 2 to 4.5 (docs/trends.md, "Smoke tier"). Its verdict is still decided above.
-  // The kneading block's axial mixing barely changes with the gap. Not asserted: its cross-channel
-  // mixing growing with the gap (gap_increases_kneading_cross) orders three gains that differ by
-  // a few per cent at this tier: 0.106, 0.105, 0.110 at gaps 1, 1.5, 3 mm with the density
-  // diffusion of issue 20, a verdict that flipped with it (docs/trends.md, "Smoke tier"; the
-  // claims' slack on such orderings is issue 21's). Its verdict is still decided above.
-  EXPECT_TRUE(holds(report, "gap_kneading_axial_weak")) << verdict(report, "gap_kneading_axial_weak");
+  // What holds at this tier with 10 s runs (docs/trends.md, "Measured: smoke tier", 2026-12-21;
+  // each by a wide margin there): the kneading block mixes axially faster than across (k 0.227
+  // against 0.042), its cross-channel rate grows with the gap (0.032, 0.042, 0.063) and its axial
+  // rate barely changes (-0.05 against +0.98), the lead matters more axially (+0.62 against
+  // -0.17), and the right-handed screw conveys toward +z (4.4 mm/s) with a nearly uniform axial
+  // velocity (standard deviation 0.98 mm/s, the kneading plane's 2.6). Not asserted: the claims
+  // that fail or are inconclusive here; their verdicts are decided above.
+  for (const std::string id : {"kneading_axial_dominant", "gap_increases_kneading_cross",
+                               "gap_kneading_axial_weak", "pitch_axial_stronger",
+                               "screws_convey_plus_z", "screw_axial_homogeneous"}) {
+    EXPECT_TRUE(holds(report, id)) << id << ": " << verdict(report, id);
+  }
 }
 
 }  // namespace
