@@ -69,4 +69,17 @@ BackendChoice make_backend(const Args& args, int threads) {
   throw std::invalid_argument("--backend is local or slurm, not " + backend);
 }
 
+orc::AdmissionLimits admission_flags(const Args& args) {
+  constexpr int kMaxMemoryMb = 1 << 30;
+  constexpr int kMaxRuns = 100000000;
+  orc::AdmissionLimits limits = orc::default_admission_limits();
+  if (has_flag(args, "--max-run-memory-mb")) {
+    limits.max_memory_bytes =
+        double(int_flag(args, "--max-run-memory-mb", 0, 1, kMaxMemoryMb)) * double(1 << 20);
+  }
+  limits.max_runs = std::size_t(int_flag(args, "--max-study-runs", int(limits.max_runs), 1, kMaxRuns));
+  limits.allow_large = has_flag(args, "--allow-large-study");
+  return limits;
+}
+
 }  // namespace twinmix::app

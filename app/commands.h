@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "orchestrator/admission.h"
+
 namespace twinmix::orchestrator {
 class Backend;
 }
@@ -43,5 +45,9 @@ struct BackendChoice {
   std::string description;
 };
 BackendChoice make_backend(const Args& args, int threads);
+
+// --max-run-memory-mb MB (default: half the machine's memory), --max-study-runs N (default
+// 1000) and --allow-large-study: what a submitted study may ask (orchestrator/admission.h).
+orchestrator::AdmissionLimits admission_flags(const Args& args);
 
 }  // namespace twinmix::app

@@ -36,6 +36,7 @@ constexpr const char* kUsage =
     "                     [--memory-limit-mb MB (local workers; default none)]\n"
     "                     [--keep-alive-requests R (requests per connection; default 1)]\n"
     "                     [--max-event-streams S (open /api/events at once; default H / 2)]\n"
+    "                     [--max-run-memory-mb MB (default half the machine's)] [--max-study-runs N]\n"
     "  Binding to an address other than loopback requires --token; mutating requests then need\n"
     "  'Authorization: Bearer T'. --web defaults to the web/ folder of the source tree.\n";
 
@@ -81,6 +82,7 @@ int serve_command(const Args& args) {
   http.max_event_streams =
       std::size_t(int_flag(args, "--max-event-streams", int(http.threads / 2), 1, 4096));
   http.trends = orc::trends_for_study;
+  http.admission = admission_flags(args);
 
   // Signals are taken by sigwait() on this thread only; every thread started below inherits
   // the mask, so none of them is interrupted.

@@ -41,6 +41,8 @@ constexpr const char* kUsage =
     "                     [--backend local|slurm] [--partition P] [--account A]\n"
     "                     [--slurm-poll-s S] [--checkpoint-every-s WALL_S (default 600)]\n"
     "                     [--memory-limit-mb MB (local workers; default none)]\n"
+    "                     [--max-run-memory-mb MB (refuse runs estimated beyond; default half\n"
+    "                      the machine's memory)] [--max-study-runs N (1000)] [--allow-large-study]\n"
     "       twinmix study explain RUN_ID --db FILE\n"
     "       twinmix study cancel STUDY --db FILE\n";
 
@@ -287,7 +289,8 @@ int study_command(const Args& args) {
   if (db.empty() && !dry) throw std::invalid_argument("--db FILE is required");
   const std::string tier = flag_value(args, "--tier", "");
 
-  const orc::ExpandedStudy study = orc::expand_study_text(read_file(args[0]), tier);
+  orc::ExpandedStudy study = orc::expand_study_text(read_file(args[0]), tier);
+  if (study.ok()) study.errors = orc::admit(study, admission_flags(args));
   if (!study.ok()) {
     std::cerr << args[0] << ": the study is refused (" << study.errors.size()
               << (study.errors.size() == 1 ? " error" : " errors")

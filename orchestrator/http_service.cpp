@@ -221,8 +221,9 @@ void HttpService::submit_study(const Request& req, Response& res) {
   std::string tier = req.has_param("tier") ? req.get_param_value("tier") : "";
   if (body.value.contains("study")) {
     for (const auto& [key, value] : body.value.items()) {
-      if (key != "study" && key != "tier")
-        return send_error(res, 400, "unknown key " + key + " beside \"study\" (only \"tier\")");
+      if (key != "study" && key != "tier" && key != "allow_large")
+        return send_error(res, 400,
+                          "unknown key " + key + " beside \"study\" (only \"tier\", \"allow_large\")");
     }
     spec = body.value["study"];
     if (body.value.contains("tier")) {
@@ -231,7 +232,13 @@ void HttpService::submit_study(const Request& req, Response& res) {
       tier = body.value["tier"].get<std::string>();
     }
   }
-  const ExpandedStudy study = expand_study(spec, tier);
+  ExpandedStudy study = expand_study(spec, tier);
+  if (study.ok()) {
+    AdmissionLimits limits = options_.admission;
+    limits.allow_large = req.get_param_value("allow_large") == "true" ||
+                         body.value.value("allow_large", json(false)) == json(true);
+    study.errors = admit(study, limits);
+  }
   if (!study.ok()) {
     return send_error(res, 400,
                       "the study is refused (" + std::to_string(study.errors.size()) +

@@ -17,6 +17,7 @@
 #include <atomic>
 
 #include "orchestrator/http_cache.h"
+#include "orchestrator/admission.h"
 #include "orchestrator/http_events.h"
 #include "orchestrator/http_in_process.h"
 #include "orchestrator/scheduler.h"
@@ -58,6 +59,8 @@ struct HttpOptions {
   // (docs/performance.md, "HTTP load").
   std::size_t keep_alive_max_requests = kDefaultKeepAliveMaxRequests;
   TrendEvaluator trends;  // empty: /trends answers 501
+  // What a submitted study may ask of the machine (admission.h); allow_large is per request.
+  AdmissionLimits admission = default_admission_limits();
 };
 
 class HttpService {

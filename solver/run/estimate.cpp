@@ -1,0 +1,89 @@
+#include "solver/run/estimate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/geometry/extruder_geometry.h"
+
+namespace twinmix::run {
+namespace {
+
+constexpr double kMm = 1e-3;
+// The cross-section grid of an extruder's free area: fixed, whatever dp.
+constexpr int kGridX = 400, kGridY = 200;
+// A boundary counted on a grid by its cell edges is 4 / pi times as long as it is, on average
+// over its directions.
+constexpr double kManhattanOverEuclid = 4 / M_PI;
+
+int wall_layers(const scene::Scene& scene) {
+  if (scene.wall.model == "monaghan") return 1;
+  if (scene.wall.layers > 0) return scene.wall.layers;
+  return static_cast<int>(std::ceil(2 * scene.resolution.h_over_dp - 1e-9));
+}
+
+struct Section {
+  double free_area_m2 = 0, wall_length_m = 0;
+};
+
+// The free area of the extruder's cross-section at z = 0 and the length of its walls, on a
+// kGridX x kGridY grid over the barrel's box. The impellers' profile is the same at every z, so
+// is the free area.
+Section extruder_section(const geometry::ExtruderGeometry& g) {
+  const double rb = g.barrel().bore_radius_m(), half_c = g.centre_distance_m() / 2;
+  const double x0 = -half_c - rb, y0 = -rb;
+  const double dx = 2 * (half_c + rb) / kGridX, dy = 2 * rb / kGridY;
+  std::vector<std::uint8_t> free(std::size_t(kGridX) * kGridY);
+  for (int j = 0; j < kGridY; ++j) {
+    for (int i = 0; i < kGridX; ++i) {
+      const geometry::Vec2 p(x0 + (i + 0.5) * dx, y0 + (j + 0.5) * dy);
+      free[std::size_t(j) * kGridX + i] = g.slice_signed_distance(p, 0, 0) > 0;
+    }
+  }
+  Section s;
+  double edges = 0;
+  for (int j = 0; j < kGridY; ++j) {
+    for (int i = 0; i < kGridX; ++i) {
+      const bool here = free[std::size_t(j) * kGridX + i];
+      if (here) s.free_area_m2 += dx * dy;
+      if (i + 1 < kGridX && here != bool(free[std::size_t(j) * kGridX + i + 1])) edges += dy;
+      if (j + 1 < kGridY && here != bool(free[std::size_t(j + 1) * kGridX + i])) edges += dx;
+    }
+  }
+  s.wall_length_m = edges / kManhattanOverEuclid;
+  return s;
+}
+
+}  // namespace
+
+RunEstimate estimate(const scene::Scene& scene) {
+  const double dp = scene.resolution.dp_mm * kMm;
+  const scene::GeometryParams& geo = scene.geometry;
+  const int layers = wall_layers(scene);
+  RunEstimate e;
+  if (geo.element == "channel" || geo.element == "annulus") {
+    const double length = geo.periodic_length_mm > 0
+                              ? geo.periodic_length_mm * kMm
+                              : (std::floor(6 * scene.resolution.h_over_dp) + 1) * dp;
+    if (geo.element == "channel") {
+      const double h = geo.channel_height_mm * kMm;
+      e.fluid_particles = h * length * length / (dp * dp * dp);
+      e.wall_particles = 2.0 * layers * length * length / (dp * dp);
+    } else {
+      const double r1 = geo.inner_radius_mm * kMm, r2 = geo.outer_radius_mm * kMm;
+      e.fluid_particles = M_PI * (r2 * r2 - r1 * r1) * length / (dp * dp * dp);
+      e.wall_particles = 2 * M_PI * (r1 + r2) * layers * length / (dp * dp);
+    }
+  } else {
+    const geometry::ExtruderGeometry g(scene);
+    const Section s = extruder_section(g);
+    // The start keeps its sites dp/2 from every wall: the free area less a strip of dp/2 along
+    // the walls holds the fluid.
+    const double fluid_area = std::max(0.0, s.free_area_m2 - 0.5 * dp * s.wall_length_m);
+    e.fluid_particles = scene.fluid.fill_fraction * fluid_area * g.length_m() / (dp * dp * dp);
+    e.wall_particles = s.wall_length_m * layers * g.length_m() / (dp * dp);
+  }
+  e.memory_bytes = kRunBaseBytes + kRunBytesPerParticle * e.particles();
+  return e;
+}
+
+}  // namespace twinmix::run

@@ -1,0 +1,26 @@
+// What a scene will need, estimated before anything of it is built (issue 22's admission
+// control): its fluid and wall particle counts from the free volume and the wall area at dp, and
+// the memory of its run. Cheap at any resolution (a fixed grid over one cross-section), so that a
+// study at dp 0.001 mm is refused with its estimate instead of being built.
+#pragma once
+
+#include "solver/scene/scene.h"
+
+namespace twinmix::run {
+
+// Peak resident bytes of a whole `twinmix run` per particle (fluid and wall): 783 measured at
+// dp 0.75 mm on the kneading block (docs/performance.md, "Memory"), rounded up for the set-up's
+// peaks; plus the program's own.
+inline constexpr double kRunBytesPerParticle = 1000;
+inline constexpr double kRunBaseBytes = 64.0 * (1 << 20);
+
+struct RunEstimate {
+  double fluid_particles = 0, wall_particles = 0;
+  double memory_bytes = 0;
+  double particles() const { return fluid_particles + wall_particles; }
+};
+
+// Throws std::invalid_argument for a geometry no extruder can have (as the set-up would).
+RunEstimate estimate(const scene::Scene& scene);
+
+}  // namespace twinmix::run
