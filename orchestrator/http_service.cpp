@@ -141,7 +141,8 @@ void HttpService::routes() {
   server_.Get("/api/studies", [this](const Request& req, Response& res) {
     answer_from(req, res, [](const Store& db, Response& out) {
       json list = json::array();
-      for (const auto& s : db.studies()) list.push_back(study_status_json(s));
+      const auto studies = db.studies();  // in the order of submission
+      for (auto s = studies.rbegin(); s != studies.rend(); ++s) list.push_back(study_status_json(*s));
       send_json(out, 200, {{"studies", list}});
     });
   });

@@ -62,6 +62,33 @@ std::string check_section(const json& item, std::vector<Error>& errors, const st
   return "";
 }
 
+// Snapshots are written at outputs only: the multiples of time.output_every_s and time.end_s. A
+// time between two outputs is refused, naming both (issue 22: such times were written at the
+// next output without a word).
+void check_snapshot_times(const Scene& scene, std::vector<Error>& errors) {
+  constexpr double kRelativeTolerance = 1e-6;
+  const double every = scene.time.output_every_s, end = scene.time.end_s;
+  const json times = scene.analysis.value("snapshot_times_s", json::array());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i].get<double>();
+    const std::string path = "analysis.snapshot_times_s[" + std::to_string(i) + "]";
+    if (t > end * (1 + kRelativeTolerance)) {
+      errors.push_back({path, format_number(t) + " s is after time.end_s = " + format_number(end) + " s"});
+      continue;
+    }
+    const double k = std::round(t / every);
+    if (std::abs(t - k * every) <= kRelativeTolerance * every ||
+        std::abs(t - end) <= kRelativeTolerance * std::max(end, every)) {
+      continue;
+    }
+    const double below = std::floor(t / every) * every;
+    errors.push_back({path, format_number(t) + " s is not an output time: snapshots are written at "
+                            "multiples of time.output_every_s = " + format_number(every) +
+                            " s and at time.end_s (nearest: " + format_number(below) + " s and " +
+                            format_number(std::min(below + every, end)) + " s)"});
+  }
+}
+
 }  // namespace
 
 std::string check_value(const Parameter& p, const json& v) {
@@ -161,6 +188,7 @@ Resolution resolve(const json& user) {
   if (g.element == "annulus" && !(g.outer_radius_mm > g.inner_radius_mm)) {
     out.errors.push_back({"geometry.outer_radius_mm", "must exceed geometry.inner_radius_mm"});
   }
+  check_snapshot_times(out.scene, out.errors);
   return out;
 }
 

@@ -90,7 +90,7 @@ TEST(Pipeline, ShortRunWritesCurvesDiagnosticsSectionsAndSnapshots) {
   const scene::Scene sc = scene_with({{"ftle_window_s", 0.02},
                                       {"sections_z_mm", {36.0}},
                                       {"fill_profile_bins", 4},
-                                      {"snapshot_times_s", {0.0, 0.025}}});
+                                      {"snapshot_times_s", {0.0, 0.03}}});
   std::vector<double> x0_by_id;
   const json result = run(sc, out, x0_by_id);
 
@@ -136,7 +136,7 @@ TEST(Pipeline, ShortRunWritesCurvesDiagnosticsSectionsAndSnapshots) {
     for (const json& f : row) EXPECT_NEAR(f.get<double>(), 1, 0.02);
   }
 
-  // Two snapshots, at t = 0 and at the first output after 0.025 s.
+  // Two snapshots, at t = 0 and 0.03 s (both output times).
   const json& snaps = d.at("snapshots");
   ASSERT_EQ(snaps.at("written").size(), 2u);
   EXPECT_NEAR(snaps["written"][1].at("t_s").get<double>(), 0.03, 1e-12);

@@ -100,6 +100,19 @@ TEST(HttpApi, SubmitRunsTheStudyAndEveryReadEndpointShowsIt) {
   EXPECT_NE(csv->body.find("\n0.5,0.79999999999999993,\n"), std::string::npos) << csv->body;
 }
 
+TEST(HttpApi, TheStudyListIsLatestFirst) {
+  ServiceFixture f;
+  auto c = f.client();
+  for (const char* name : {"first", "second", "third"}) {
+    const json body = {{"study", testing::channel_grid_study(name)}};
+    ASSERT_EQ(c.Post("/api/studies", body.dump(), kJson)->status, 201);
+  }
+  const json list = body_json(c.Get("/api/studies"))["studies"];
+  ASSERT_EQ(list.size(), 3u);
+  EXPECT_EQ(list[0]["name"], "third");
+  EXPECT_EQ(list[2]["name"], "first");
+}
+
 TEST(HttpApi, IdenticalResubmissionReturnsTheExistingStudy) {
   ServiceFixture f;
   auto c = f.client();

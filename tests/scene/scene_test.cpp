@@ -70,3 +70,23 @@ TEST(Scene, DocsTableIsCurrent) {
   EXPECT_NE(text.str().find(parameters_markdown()), std::string::npos)
       << "docs/scene.md is out of date: regenerate the table with `twinmix scene --doc`";
 }
+
+// Snapshots are written at outputs only: a time between two outputs or after the end is refused
+// with both neighbours named, never moved silently (issue 22).
+TEST(Scene, SnapshotTimesMustBeOutputTimes) {
+  const Resolution ok = resolve({{"time", {{"end_s", 1.0}, {"output_every_s", 0.25}}},
+                                 {"analysis", {{"snapshot_times_s", {0.0, 0.25, 0.5, 1.0}}}}});
+  EXPECT_TRUE(ok.ok()) << format_errors(ok.errors);
+  const Resolution bad = resolve({{"time", {{"end_s", 1.0}, {"output_every_s", 0.5}}},
+                                  {"analysis", {{"snapshot_times_s", {0.0, 0.13, 0.7, 2.0}}}}});
+  ASSERT_EQ(bad.errors.size(), 3u) << format_errors(bad.errors);
+  EXPECT_EQ(bad.errors[0].path, "analysis.snapshot_times_s[1]");
+  EXPECT_NE(bad.errors[0].reason.find("not an output time"), std::string::npos);
+  EXPECT_NE(bad.errors[0].reason.find("nearest: 0 s and 0.5 s"), std::string::npos) << bad.errors[0].reason;
+  EXPECT_NE(bad.errors[1].reason.find("nearest: 0.5 s and 1 s"), std::string::npos) << bad.errors[1].reason;
+  EXPECT_NE(bad.errors[2].reason.find("after time.end_s = 1 s"), std::string::npos) << bad.errors[2].reason;
+  // The end is an output even when it is no multiple of the interval.
+  EXPECT_TRUE(resolve({{"time", {{"end_s", 0.7}, {"output_every_s", 0.5}}},
+                       {"analysis", {{"snapshot_times_s", {0.7}}}}})
+                  .ok());
+}
