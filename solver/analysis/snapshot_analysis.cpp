@@ -63,6 +63,7 @@ std::vector<io::Field> SnapshotAnalysis::extra_fields(const sph::Particles& ps) 
     fields.push_back(by_particle("ftle", ps, slot, has ? ftle_->field().sigma : none, kNaN));
     fields.push_back(
         by_particle("ftle_eq11", ps, slot, has ? ftle_->field().sigma_eq11 : none, kNaN));
+    fields[fields.size() - 2].unit = fields.back().unit = "1/s";
   }
   return fields;
 }

@@ -14,11 +14,15 @@ struct Field {
   std::string name;
   int components = 1;
   std::vector<double> values;
+  std::string unit = "1";  // the dataset's "units" attribute ("1": dimensionless)
 };
 
 // Writes particles to `dir`: one HDF5 file per snapshot (datasets position, velocity, density,
-// pressure, kind (0 fluid, 1 wall), id, and the extra fields) and `<name>.xdmf` indexing them all
-// as a time series. Each add() rewrites the XDMF index, so a series cut short stays readable.
+// pressure, kind (0 fluid, 1 wall), id, the extra fields, and connectivity 0 .. n-1; each dataset
+// with a "units" attribute, the file with "time_s") and `<name>.xdmf` indexing them all as a time
+// series of Polyvertex grids, one vertex cell per particle with its connectivity given, which
+// ParaView's default XDMF 3 reader needs to show any cell (docs/analysis.md, "Snapshots"). Each
+// add() rewrites the XDMF index, so a series cut short stays readable.
 class SnapshotSeries {
  public:
   SnapshotSeries(std::string dir, std::string name);
@@ -48,5 +52,8 @@ class SnapshotSeries {
 // sets rows and columns.
 std::vector<double> read_dataset(const std::string& h5_path, const std::string& dataset,
                                  std::size_t& rows, std::size_t& columns);
+// A dataset's "units" attribute, and the file's "time_s" (for tests and tools).
+std::string read_units(const std::string& h5_path, const std::string& dataset);
+double read_time_s(const std::string& h5_path);
 
 }  // namespace twinmix::io

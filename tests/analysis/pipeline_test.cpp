@@ -147,6 +147,15 @@ TEST(Pipeline, ShortRunWritesCurvesDiagnosticsSectionsAndSnapshots) {
     EXPECT_NE(xdmf.find(needle), std::string::npos) << needle;
   }
   const std::string h5 = out + "/" + snaps["written"][1].at("file").get<std::string>();
+  // Units on every dataset and the time on the file, for a reader without this documentation.
+  EXPECT_EQ(io::read_units(h5, "position"), "m");
+  EXPECT_EQ(io::read_units(h5, "velocity"), "m/s");
+  EXPECT_EQ(io::read_units(h5, "pressure"), "Pa");
+  EXPECT_EQ(io::read_units(h5, "ftle"), "1/s");
+  EXPECT_NEAR(io::read_time_s(h5), 0.03, 1e-12);
+  // One vertex cell per particle, with its connectivity, for ParaView's default XDMF 3 reader.
+  EXPECT_NE(xdmf.find("NodesPerElement=\"1\""), std::string::npos);
+  EXPECT_NE(xdmf.find("particles_00001.h5:/connectivity"), std::string::npos);
   std::size_t rows = 0, cols = 0;
   const std::vector<double> position = io::read_dataset(h5, "position", rows, cols);
   EXPECT_EQ(rows, std::size_t(kN * kN * kN));
@@ -177,3 +186,29 @@ TEST(Pipeline, SnapshotsWaitForFinishWithoutAnOutputDirectory) {
   const std::string xdmf = read_text(out + "/snapshots/particles.xdmf");
   EXPECT_NE(xdmf.find("Time Value=\"0.02\""), std::string::npos);
 }
+
+// ParaView's default reader for .xdmf shows the particles as cells (issue 22: before, 14 565
+// points and 0 cells, so Points and Surface views were empty). Needs pvpython (Debian's
+// python3-paraview); skipped, saying so, where it is not installed.
+TEST(Pipeline, ParaViewsDefaultXdmfReaderSeesOneCellPerParticle) {
+  if (std::system("command -v pvpython > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "pvpython is not installed (apt-get install python3-paraview to run this test)";
+  }
+  const std::string out = ::testing::TempDir() + "twinmix_analysis_paraview";
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  std::vector<double> x0;
+  run(scene_with({{"snapshot_times_s", {0.0, 0.02}}}), out, x0);
+  const std::string script = std::string(TWINMIX_SOURCE_DIR) + "/tests/analysis/paraview_check.py";
+  const std::string command = "pvpython " + script + " " + out + "/snapshots/particles.xdmf 2>/dev/null";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string text;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
+  ASSERT_EQ(::pclose(pipe), 0) << text;
+  const std::string expected = "points " + std::to_string(kN * kN * kN) + " cells " +
+                               std::to_string(kN * kN * kN);
+  EXPECT_NE(text.find(expected), std::string::npos) << text;
+}
+
