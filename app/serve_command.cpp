@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "orchestrator/http_service.h"
+#include "orchestrator/http_static.h"
 #include "orchestrator/http_trends.h"
 #include "orchestrator/local_backend.h"
 #include "orchestrator/scheduler.h"
@@ -106,6 +107,12 @@ int serve_command(const Args& args) {
       std::cerr << "twinmix serve: " << e.message << "\n";
     service.events().publish(e);
   });
+  if (!http.web_root.empty()) {
+    for (const auto& file : orc::missing_vendor_files(http.web_root)) {
+      std::cerr << "twinmix serve: warning: the dashboard's " << file
+                << " is missing, so its charts stay empty; run scripts/setup.sh (npm ci in web/)\n";
+    }
+  }
   scheduler.start();
   service.start();
   const std::string host = http.host.find(':') != std::string::npos ? "[" + http.host + "]" : http.host;

@@ -53,6 +53,15 @@ std::optional<fs::path> resolve_static_path(const fs::path& root, const std::str
   return file;
 }
 
+std::vector<std::string> missing_vendor_files(const std::filesystem::path& root) {
+  std::vector<std::string> missing;
+  std::error_code ec;
+  for (const auto& [url, relative] : vendor_files()) {
+    if (!std::filesystem::is_regular_file(root / relative, ec)) missing.push_back((root / relative).string());
+  }
+  return missing;
+}
+
 std::string content_type_for(const fs::path& file) {
   static const std::map<std::string, std::string> types = {
       {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"},

@@ -4,6 +4,8 @@
 // of web/node_modules (installed by scripts/setup.sh).
 #pragma once
 
+#include <vector>
+
 #include <httplib.h>
 
 #include <filesystem>
@@ -18,6 +20,10 @@ std::optional<std::filesystem::path> resolve_static_path(const std::filesystem::
                                                          const std::string& url_path);
 
 std::string content_type_for(const std::filesystem::path& file);
+
+// The vendored files the dashboard loads that `root` lacks (its charts stay empty without them:
+// "uPlot is not defined"); empty when all are there.
+std::vector<std::string> missing_vendor_files(const std::filesystem::path& root);
 
 // Answers GET of a static file: 200 with the file, or 404 JSON.
 void serve_static(const std::filesystem::path& root, const httplib::Request& req,

@@ -182,6 +182,19 @@ TEST(HttpSecurity, IdleEventStreamsBeyondTheCapGet503AndHealthStaysQuick) {
   EXPECT_LT(best_ms, 100) << "with 200 idle event-stream connections open";
 }
 
+// `twinmix serve` warns at start when the web folder lacks the scripts its charts need.
+TEST(HttpSecurity, AWebFolderWithoutItsVendoredScriptsIsNamed) {
+  testing::TempDir dir;
+  EXPECT_EQ(missing_vendor_files(dir.path()).size(), 2u);
+  std::filesystem::create_directories(dir / "node_modules/uplot/dist");
+  testing::write_text(dir / "node_modules/uplot/dist/uPlot.iife.min.js", "//");
+  const auto missing = missing_vendor_files(dir.path());
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_NE(missing[0].find("uPlot.min.css"), std::string::npos);
+  testing::write_text(dir / "node_modules/uplot/dist/uPlot.min.css", "");
+  EXPECT_TRUE(missing_vendor_files(dir.path()).empty());
+}
+
 TEST(HttpSecurity, StaticFilesComeOnlyFromTheWebFolder) {
   ServiceFixture f;
   auto c = f.client();
