@@ -138,7 +138,8 @@ std::optional<StudyStatus> Store::study_status(const std::string& study_id) cons
         out.counts.cancelled = n;
         break;
     }
-    progress += is_finished(status) ? n : c.real(2);
+    // A cancelled run counts with the progress it had made (issue 22: it counted as done).
+    progress += is_finished(status) && status != RunStatus::Cancelled ? n : c.real(2);
     if (auto eta = c.optional_real(3)) out.eta_s = eta;
   }
   if (out.counts.total() > 0) out.progress = progress / out.counts.total();

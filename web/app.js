@@ -45,8 +45,14 @@ async function api(path, options = {}) {
   return { status: res.status, body };
 }
 
+// A parameter's value as a reader wants it: numbers to 6 significant digits (0.0110909, not
+// 0.011090909090909092), anything else as JSON.
+function paramValue(v) {
+  return typeof v === 'number' ? String(Number(v.toPrecision(6))) : JSON.stringify(v);
+}
+
 function paramText(parameters) {
-  return Object.entries(parameters || {}).map(([k, v]) => `${k.split('.').pop()}=${typeof v === 'object' ? JSON.stringify(v) : v}`).join(' ');
+  return Object.entries(parameters || {}).map(([k, v]) => `${k.split('.').pop()}=${paramValue(v)}`).join(' ');
 }
 
 // ---------------------------------------------------------------- studies list
@@ -161,7 +167,7 @@ async function renderStudy(id) {
   document.getElementById('runs').innerHTML = runs.map((r) => `
     <tr data-run="${esc(r.run_id)}" data-status="${esc(r.status)}">
       <td class="num">${r.point}</td>
-      ${names.map((n) => `<td>${esc(JSON.stringify(r.parameters[n]))}</td>`).join('')}
+      ${names.map((n) => `<td>${esc(paramValue(r.parameters[n]))}</td>`).join('')}
       <td><span class="state ${esc(r.status)}">${esc(r.status)}</span>${r.attempt > 1 ? ` <span class="muted">attempt ${r.attempt}</span>` : ''}</td>
       <td>${bar(r.progress, r.status, r.run_id)}</td>
       <td class="num">${r.sim_time_s != null ? `${fmt(r.sim_time_s)}/${fmt(r.end_time_s)} s` : ''}</td>
@@ -171,6 +177,24 @@ async function renderStudy(id) {
       <td><a href="/api/runs/${esc(r.run_id)}" class="muted">${esc(r.run_id.slice(0, 12))}</a></td>
     </tr>`).join('');
   await loadCurves(runs, names);
+}
+
+// Error indicators past what the paper promises or what a sound run has (docs/analysis.md,
+// "Error indicators"): density beyond 1 %, fluid inside a solid, escaped, lost or non-finite.
+function flagged(name, v) {
+  if (typeof v !== 'number') return false;
+  if (name === 'max_density_deviation' || name === 'final_density_deviation') return v > 0.01;
+  return /inside_solid|escaped|lost|non_finite/.test(name) && v > 0;
+}
+
+// A small table of a run's error indicators, flagged values first.
+function indicatorTable(indicators) {
+  const rows = Object.entries(indicators).filter(([, v]) => typeof v === 'number');
+  if (!rows.length) return '';
+  rows.sort(([a, x], [b, y]) => Number(flagged(b, y)) - Number(flagged(a, x)));
+  const n = rows.filter(([k, v]) => flagged(k, v)).length;
+  return `<details class="indicators"><summary>${n ? `<span class="flag">${n} flagged</span>` : 'none flagged'} of ${rows.length}</summary>
+    <table>${rows.map(([k, v]) => `<tr class="${flagged(k, v) ? 'flag' : ''}"><td>${esc(k.replace(/_/g, ' '))}</td><td class="num">${esc(fmt(v))}</td></tr>`).join('')}</table></details>`;
 }
 
 // Curves are fetched once per finished run and kept.
@@ -186,12 +210,12 @@ async function loadCurves(runs, names) {
     const entry = state.curves.get(r.run_id);
     const cell = document.querySelector(`td.indicators[data-run="${r.run_id}"]`);
     if (entry && cell) {
-      const ind = Object.entries(entry.detail.error_indicators || {}).map(([k, v]) => `${esc(k)} ${fmt(v)}`).join(', ');
-      if (ind) cell.insertAdjacentHTML('beforeend', `<span>${ind}</span>`);
+      const ind = indicatorTable(entry.detail.error_indicators || {});
+      if (ind) cell.insertAdjacentHTML('beforeend', ind);
     }
   }
   const entries = done.map((r) => state.curves.get(r.run_id)).filter((e) => e && e.curves.t_s && e.curves.t_s.length);
-  const label = (e) => (names.length ? names.map((n) => `${n.split('.').pop()}=${JSON.stringify(e.run.parameters[n])}`).join(' ') : `point ${e.run.point}`);
+  const label = (e) => (names.length ? names.map((n) => `${n.split('.').pop()}=${paramValue(e.run.parameters[n])}`).join(' ') : `point ${e.run.point}`);
   drawCurves('chart-one', 'Volume One (cross-channel)', entries, 'volume_one', label);
   drawCurves('chart-two', 'Volume Two (axial)', entries, 'volume_two', label);
   document.getElementById('curves-note').textContent = entries.length

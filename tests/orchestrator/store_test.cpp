@@ -150,6 +150,9 @@ TEST(Store, CancelLeavesRunsThatAnotherLiveStudyNeeds) {
   EXPECT_FALSE(store.record_progress(running->run_id, running->attempt, {}));  // told to stop
   EXPECT_FALSE(store.cancel_study("no-such-study").found);
   EXPECT_TRUE(store.study_status(a.study_id)->counts.settled());
+  // Cancelled before any run made progress: the study's progress is what was computed, 0.
+  EXPECT_EQ(store.study_status(b.study_id)->counts.cancelled, 6u);
+  EXPECT_DOUBLE_EQ(store.study_status(b.study_id)->progress, 0.0);
   EXPECT_EQ(store.submit(a, 3).requeued, 6u);  // submitting again revives it
 }
 
