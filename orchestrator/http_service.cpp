@@ -1,5 +1,7 @@
 #include "orchestrator/http_service.h"
 
+#include <limits>
+
 #include <sys/socket.h>
 
 #include <cctype>
@@ -73,18 +75,65 @@ const Store& HttpService::reader() const {
   return *readers_[next_reader_.fetch_add(1, std::memory_order_relaxed) % readers_.size()].store;
 }
 
+namespace {
+
+// ?limit=N&offset=K of a list (studies, a study's runs): N in [1, kMaxPage], K >= 0; without
+// limit the whole list. `error` names the parameter and the reason.
+struct Page {
+  std::size_t offset = 0, limit = 0;  // limit 0: all
+  std::string error;
+};
+
+Page page_of(const httplib::Request& req) {
+  constexpr long kMaxPage = 10000;
+  Page p;
+  auto read = [&](const char* name, long low, long high, std::size_t& into) {
+    if (!req.has_param(name)) return;
+    const std::string text = req.get_param_value(name);
+    std::size_t used = 0;
+    long value = -1;
+    try {
+      value = std::stol(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != text.size() || text.empty() || value < low || value > high) {
+      p.error = std::string(name) + " must be an integer in [" + std::to_string(low) + ", " +
+                std::to_string(high) + "], got \"" + text.substr(0, 32) + "\"";
+      return;
+    }
+    into = std::size_t(value);
+  };
+  read("limit", 1, kMaxPage, p.limit);
+  read("offset", 0, std::numeric_limits<int>::max(), p.offset);
+  return p;
+}
+
+// The page's slice of `all`, with the total beside it.
+json paged(const json& all, const Page& page) {
+  json out = json::array();
+  const std::size_t end = page.limit ? std::min(all.size(), page.offset + page.limit) : all.size();
+  for (std::size_t i = page.offset; i < end; ++i) out.push_back(all[i]);
+  return out;
+}
+
+}  // namespace
+
 void HttpService::answer_from(const Request& req, Response& res,
                               const std::function<void(const Store&, Response&)>& compute) const {
   if (readers_.empty()) return compute(store_, res);
   const Reader& r =
       readers_[next_reader_.fetch_add(1, std::memory_order_relaxed) % readers_.size()];
   const std::int64_t version = r.store->data_version();  // read before the answer is computed
-  if (auto body = r.cache->find(req.path, version)) {
+  // The page asked for is part of the answer's key.
+  const std::string key = req.path + "?limit=" + req.get_param_value("limit") +
+                          "&offset=" + req.get_param_value("offset");
+  if (auto body = r.cache->find(key, version)) {
     res.status = 200;
     return res.set_content(std::move(*body), "application/json");
   }
   compute(*r.store, res);
-  if (res.status == 200) r.cache->keep(req.path, version, res.body);
+  if (res.status == 200) r.cache->keep(key, version, res.body);
 }
 
 void HttpService::routes() {
@@ -139,11 +188,14 @@ void HttpService::routes() {
     send_json(res, 200, {{"status", "ok"}, {"schema_version", reader().schema_version()}});
   });
   server_.Get("/api/studies", [this](const Request& req, Response& res) {
-    answer_from(req, res, [](const Store& db, Response& out) {
+    answer_from(req, res, [&req](const Store& db, Response& out) {
+      const Page page = page_of(req);
+      if (!page.error.empty()) return send_error(out, 400, page.error);
       json list = json::array();
       const auto studies = db.studies();  // in the order of submission
       for (auto s = studies.rbegin(); s != studies.rend(); ++s) list.push_back(study_status_json(*s));
-      send_json(out, 200, {{"studies", list}});
+      send_json(out, 200, {{"studies", paged(list, page)}, {"total", list.size()},
+                           {"offset", page.offset}});
     });
   });
   server_.Post("/api/studies",
@@ -272,12 +324,18 @@ void HttpService::study(const Store& db, const Request& req, Response& res) cons
 void HttpService::study_runs(const Store& db, const Request& req, Response& res) const {
   const auto record = find_study(db, req.matches[1]);
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
+  const Page page = page_of(req);
+  if (!page.error.empty()) return send_error(res, 400, page.error);
+  const auto rows = db.study_runs(record->study_id);
   json runs = json::array();
-  for (const auto& row : db.study_runs(record->study_id)) runs.push_back(study_run_json(row));
+  const std::size_t end = page.limit ? std::min(rows.size(), page.offset + page.limit) : rows.size();
+  for (std::size_t i = page.offset; i < end; ++i) runs.push_back(study_run_json(rows[i]));
   send_json(res, 200,
             {{"study_id", record->study_id},
              {"parameter_names", record->parameter_names},
-             {"runs", runs}});
+             {"runs", runs},
+             {"total", rows.size()},
+             {"offset", page.offset}});
 }
 
 void HttpService::cancel_study(const Request& req, Response& res) {

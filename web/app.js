@@ -10,7 +10,26 @@ const PALETTE = ['#3a7bd5', '#d5543a', '#2b9a4a', '#9a3ad5', '#d5a13a', '#3ab8d5
                  '#d53a8f', '#5a3ad5', '#8fd53a'];
 
 const view = document.getElementById('view');
-const state = { route: null, timer: null, curves: new Map(), charts: [], token: localStorage.getItem('twinmix-token') || '' };
+const state = { route: null, timer: null, curves: new Map(), charts: [], token: localStorage.getItem('twinmix-token') || '',
+  studiesOffset: 0, runsOffset: 0 };
+// Pages of the lists (the service's ?limit=&offset=): a study of 10 000 runs opens one page.
+const STUDIES_PER_PAGE = 100;
+const RUNS_PER_PAGE = 200;
+
+// "101-200 of 340" with previous and next buttons that set state[key] and refresh.
+function pager(key, offset, shown, total, perPage) {
+  if (!total || total <= perPage) return '';
+  return `<span class="muted">${offset + 1}-${offset + shown} of ${total}</span>
+    <button data-page="${key}" data-offset="${Math.max(0, offset - perPage)}" ${offset === 0 ? 'disabled' : ''}>previous</button>
+    <button data-page="${key}" data-offset="${offset + perPage}" ${offset + shown >= total ? 'disabled' : ''}>next</button>`;
+}
+
+function wirePager(element) {
+  element.querySelectorAll('button[data-page]').forEach((b) => b.addEventListener('click', () => {
+    state[b.dataset.page] = Number(b.dataset.offset);
+    refresh();
+  }));
+}
 
 function esc(text) {
   return String(text ?? '').replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' }[c]));
@@ -66,7 +85,7 @@ const EXAMPLE = {
 };
 
 async function renderStudies() {
-  const { body } = await api('/api/studies');
+  const { body } = await api(`/api/studies?limit=${STUDIES_PER_PAGE}&offset=${state.studiesOffset}`);
   if (state.route.name !== 'studies') return;
   const rows = (body.studies || []).map((s) => `
     <tr data-study="${esc(s.study_id)}">
@@ -82,7 +101,8 @@ async function renderStudies() {
   if (!list) {
     view.innerHTML = `
       <section><h2>Studies</h2><table><thead><tr><th>study</th><th>tier</th><th>state</th><th>progress</th>
-        <th>runs done</th><th>ETA</th><th>submitted</th></tr></thead><tbody id="studies"></tbody></table></section>
+        <th>runs done</th><th>ETA</th><th>submitted</th></tr></thead><tbody id="studies"></tbody></table>
+        <p id="studies-pager"></p></section>
       <section><h2>Submit a study</h2>
         <p class="muted">A study file (docs/studies.md). The same study submitted again is the same study.</p>
         <textarea id="spec"></textarea>
@@ -96,6 +116,9 @@ async function renderStudies() {
     list = document.getElementById('studies');
   }
   list.innerHTML = rows || '<tr><td colspan="7" class="muted">no studies yet</td></tr>';
+  const pages = document.getElementById('studies-pager');
+  pages.innerHTML = pager('studiesOffset', state.studiesOffset, (body.studies || []).length, body.total, STUDIES_PER_PAGE);
+  wirePager(pages);
 }
 
 async function submitStudy() {
@@ -125,7 +148,7 @@ async function submitStudy() {
 // ---------------------------------------------------------------- one study
 
 async function renderStudy(id) {
-  const [statusRes, runsRes] = await Promise.all([api(`/api/studies/${encodeURIComponent(id)}`), api(`/api/studies/${encodeURIComponent(id)}/runs`)]);
+  const [statusRes, runsRes] = await Promise.all([api(`/api/studies/${encodeURIComponent(id)}`), api(`/api/studies/${encodeURIComponent(id)}/runs?limit=${RUNS_PER_PAGE}&offset=${state.runsOffset}`)]);
   if (state.route.name !== 'study' || state.route.id !== id) return;
   if (statusRes.status !== 200) {
     view.innerHTML = `<section><h2>No such study</h2><p>${esc(statusRes.body.error?.message)}</p><a href="#/">all studies</a></section>`;
@@ -137,7 +160,8 @@ async function renderStudy(id) {
   if (!document.getElementById('runs')) {
     view.innerHTML = `
       <section id="study-head"></section>
-      <section><h2>Runs</h2><table><thead id="runs-head"></thead><tbody id="runs"></tbody></table></section>
+      <section><h2>Runs</h2><table><thead id="runs-head"></thead><tbody id="runs"></tbody></table>
+        <p id="runs-pager"></p></section>
       <section><h2>&lt;M&gt;(t)</h2><div class="charts"><div class="chart" id="chart-one"></div><div class="chart" id="chart-two"></div></div>
         <p class="muted" id="curves-note"></p></section>
       <section id="convergence-section" hidden><h2>Error against run time</h2><div class="chart" id="chart-convergence"></div>
@@ -176,6 +200,9 @@ async function renderStudy(id) {
         ${(r.warnings || []).length ? `<span class="flag" title="${esc(r.warnings.join('\n'))}">${r.warnings.length} warning(s)</span>` : ''}</td>
       <td><a href="/api/runs/${esc(r.run_id)}" class="muted">${esc(r.run_id.slice(0, 12))}</a></td>
     </tr>`).join('');
+  const pages = document.getElementById('runs-pager');
+  pages.innerHTML = pager('runsOffset', state.runsOffset, runs.length, runsRes.body.total, RUNS_PER_PAGE);
+  wirePager(pages);
   await loadCurves(runs, names);
 }
 
@@ -326,6 +353,7 @@ function scheduleRefresh() {
 
 function route() {
   state.route = parseRoute();
+  state.runsOffset = 0;  // a study opens on its first page of runs
   view.innerHTML = '';
   refresh();
 }

@@ -111,6 +111,23 @@ TEST(HttpApi, TheStudyListIsLatestFirst) {
   ASSERT_EQ(list.size(), 3u);
   EXPECT_EQ(list[0]["name"], "third");
   EXPECT_EQ(list[2]["name"], "first");
+  // Pages of the list and of a study's runs, with the total beside them.
+  const json page = body_json(c.Get("/api/studies?limit=2&offset=1"));
+  ASSERT_EQ(page["studies"].size(), 2u);
+  EXPECT_EQ(page["studies"][0]["name"], "second");
+  EXPECT_EQ(page["total"], 3);
+  EXPECT_EQ(page["offset"], 1);
+  const json runs = body_json(c.Get("/api/studies/first/runs?limit=4&offset=4"));
+  EXPECT_EQ(runs["runs"].size(), 2u);  // 6 runs: the last two
+  EXPECT_EQ(runs["total"], 6);
+  EXPECT_EQ(runs["runs"][0]["point"], 4);
+  for (const char* bad : {"/api/studies?limit=0", "/api/studies?limit=abc", "/api/studies?offset=-1",
+                          "/api/studies/first/runs?limit=100000"}) {
+    const auto r = c.Get(bad);
+    EXPECT_EQ(r->status, 400) << bad;
+    EXPECT_NE(body_json(r)["error"]["message"].get<std::string>().find("must be an integer"),
+              std::string::npos) << bad;
+  }
 }
 
 TEST(HttpApi, IdenticalResubmissionReturnsTheExistingStudy) {
