@@ -207,35 +207,48 @@ Outcome pitch_axial_stronger(const Studies& s) {
   return out;
 }
 
-Outcome stagger_30_best(const Studies& s) {
-  const std::vector<json> staggers = {30, 45, 60};
+namespace {
+
+// Both volumes' rates of fig11 at `staggers`, shown and measured; nullopt with `failure` set
+// when they cannot be had.
+std::optional<Rates> stagger_rates(const Studies& s, const std::vector<json>& staggers,
+                                   Outcome& out) {
   const Lookup l = lookup(s, "fig11", "geometry.stagger_deg", staggers);
-  if (!l.ok()) return with_verdict(kVerdictNotRun, l.missing);
-  const Rates r = rates_of(l.runs);
-  if (!r.ok()) return r.failure();
-  Outcome out;
+  if (!l.ok()) {
+    out = with_verdict(kVerdictNotRun, l.missing);
+    return std::nullopt;
+  }
+  Rates r = rates_of(l.runs);
+  if (!r.ok()) {
+    out = r.failure();
+    return std::nullopt;
+  }
   out.measured = {{"rate_one_1_s", keyed(staggers, r.one)}, {"rate_two_1_s", keyed(staggers, r.two)}};
   out.summary = series("V1 k", staggers, r.one) + "; " + series("V2 k", staggers, r.two);
+  return r;
+}
+
+}  // namespace
+
+Outcome stagger_30_best(const Studies& s) {
+  Outcome out;
+  const auto r = stagger_rates(s, {30, 45, 60}, out);
+  if (!r) return out;
   bool holds = true;
-  for (std::size_t i = 1; i < staggers.size(); ++i) {
-    holds = holds && r.one[0] >= (1 - kRelativeSlack) * r.one[i] &&
-            r.two[0] >= (1 - kRelativeSlack) * r.two[i];
+  for (std::size_t i = 1; i < r->one.size(); ++i) {
+    holds = holds && r->one[0] >= (1 - kRelativeSlack) * r->one[i] &&
+            r->two[0] >= (1 - kRelativeSlack) * r->two[i];
   }
   out.verdict = holds ? kVerdictHolds : kVerdictFails;
   return out;
 }
 
 Outcome stagger_90_anisotropic(const Studies& s) {
-  const std::vector<json> staggers = {30, 90};
-  const Lookup l = lookup(s, "fig11", "geometry.stagger_deg", staggers);
-  if (!l.ok()) return with_verdict(kVerdictNotRun, l.missing);
-  const Rates r = rates_of(l.runs);
-  if (!r.ok()) return r.failure();
   constexpr double kMuch = 0.2;
   Outcome out;
-  out.measured = {{"rate_one_1_s", keyed(staggers, r.one)}, {"rate_two_1_s", keyed(staggers, r.two)}};
-  out.summary = series("V1 k", staggers, r.one) + "; " + series("V2 k", staggers, r.two);
-  const bool holds = r.one[1] >= (1 + kMuch) * r.one[0] && r.two[1] <= (1 - kMuch) * r.two[0];
+  const auto r = stagger_rates(s, {30, 90}, out);
+  if (!r) return out;
+  const bool holds = r->one[1] >= (1 + kMuch) * r->one[0] && r->two[1] <= (1 - kMuch) * r->two[0];
   out.verdict = holds ? kVerdictHolds : kVerdictFails;
   return out;
 }
