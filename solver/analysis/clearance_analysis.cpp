@@ -27,8 +27,19 @@ ClearanceAnalysis::ClearanceAnalysis(const scene::Scene& scene, const sph::Simul
     : geometry_(scene), slab_m_(sim.constants().dp_m), tip_volume_m3_(tip_region_volume(0)) {
   const sph::Particles& ps = sim.particles();
   bore_.assign(ps.n_fluid, 0);
+  tip_angle_.assign(ps.n_fluid, 0);
   const std::vector<std::uint32_t> slot = fluid_slots(ps);
-  for (std::size_t i = 0; i < ps.n_fluid; ++i) bore_[slot[i]] = ps.x[i] < 0 ? -1 : 1;
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+    bore_[slot[i]] = ps.x[i] < 0 ? -1 : 1;
+    tip_angle_[slot[i]] = slice_frame_angle({ps.x[i], ps.y[i], ps.z[i]}, bore_[slot[i]], sim.time());
+  }
+}
+
+double ClearanceAnalysis::slice_frame_angle(const Eigen::Vector3d& p, int bore, double t_s) const {
+  const geometry::Impeller& imp = geometry_.impeller(bore < 0 ? 0 : 1);
+  const double angle = std::atan2(p.y() - imp.axis().y(), p.x() - imp.axis().x()) -
+                       imp.slice_angle_rad(p.z(), t_s);
+  return std::remainder(angle, 2 * M_PI);
 }
 
 ClearanceAnalysis::Region ClearanceAnalysis::region_of(const Eigen::Vector3d& p,
@@ -90,22 +101,35 @@ void ClearanceAnalysis::at_output(const sph::Simulation& sim) {
     tip_fraction_.push_back(std::nan("")), intermesh_particles_.push_back(-1);
     return;
   }
+  const std::vector<std::uint32_t> slot = fluid_slots(ps);
   std::vector<Region> where(n);
+  std::vector<double> angle(n);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
-    where[i] = region_of({ps.x[i], ps.y[i], ps.z[i]}, sim.time());
+    const Eigen::Vector3d p(ps.x[i], ps.y[i], ps.z[i]);
+    where[i] = region_of(p, sim.time());
+    angle[i] = slice_frame_angle(p, bore_[slot[i]], sim.time());
   }
   double tip_volume = 0;
   std::int64_t intermesh = 0;
-  const std::vector<std::uint32_t> slot = fluid_slots(ps);
   for (std::size_t i = 0; i < n; ++i) {  // in index order: bit for bit on any thread count
     if (where[i] == Region::Tip) tip_volume += ps.mass[i] / ps.rho[i];
     if (where[i] == Region::Intermesh) ++intermesh;
-    if (std::abs(ps.x[i]) < slab_m_) continue;
-    const std::int8_t now = ps.x[i] < 0 ? -1 : 1;
     std::int8_t& before = bore_[slot[i]];
-    if (now != before) (now > 0 ? to_right_ : to_left_) += 1;
-    before = now;
+    const std::int8_t now = std::abs(ps.x[i]) < slab_m_ ? before : (ps.x[i] < 0 ? -1 : 1);
+    double& unwrapped = tip_angle_[slot[i]];
+    if (now != before) {  // into the other bore: its impeller's angle from now on
+      (now > 0 ? to_right_ : to_left_) += 1;
+      unwrapped = slice_frame_angle({ps.x[i], ps.y[i], ps.z[i]}, now, sim.time());
+      before = now;
+      continue;
+    }
+    // Over a tip of the same bore's impeller: the unwrapped angle crossed a multiple of pi (it
+    // moves by less than pi between outputs while omega x output interval < pi).
+    const double next = unwrapped + std::remainder(angle[i] - unwrapped, 2 * M_PI);
+    const double crossed = std::floor(next / M_PI) - std::floor(unwrapped / M_PI);
+    (crossed > 0 ? over_tips_ahead_ : over_tips_behind_) += std::int64_t(std::abs(crossed));
+    unwrapped = next;
   }
   tip_fraction_.push_back(tip_volume_m3_ > 0 ? tip_volume / tip_volume_m3_ : 0.0);
   intermesh_particles_.push_back(intermesh);
@@ -138,21 +162,36 @@ void ClearanceAnalysis::finish(const sph::Simulation& sim, nlohmann::json& resul
       {"bore_changes_to_left", to_left_},
       {"bore_changes_to_right_per_s", per_s(to_right_)},
       {"bore_changes_to_left_per_s", per_s(to_left_)},
+      {"over_tips_ahead", over_tips_ahead_},
+      {"over_tips_behind", over_tips_behind_},
+      {"over_tips_ahead_per_s", per_s(over_tips_ahead_)},
+      {"over_tips_behind_per_s", per_s(over_tips_behind_)},
       {"reading",
        "tip: within c = R_b - R_t of the barrel and of an impeller, fluid volume m/rho over the "
        "region's volume; intermesh: within g of both impellers; bore changes: sign of x at "
-       "consecutive outputs, |x| < dp keeping the previous bore (docs/analysis.md)"}};
+       "consecutive outputs, |x| < dp keeping the previous bore; over tips: the angle about the bore's "
+       "impeller axis in its slice's frame crossing a tip line (0 or pi) between outputs, ahead "
+       "(+, with the turn) or behind (docs/analysis.md)"}};
 }
 
 nlohmann::json ClearanceAnalysis::state() const {
-  return {{"bore", bore_},           {"t_s", t_s_},         {"tip_fraction", tip_fraction_},
-          {"intermesh", intermesh_particles_}, {"to_right", to_right_}, {"to_left", to_left_}};
+  return {{"bore", bore_},
+          {"t_s", t_s_},
+          {"tip_fraction", tip_fraction_},
+          {"intermesh", intermesh_particles_},
+          {"to_right", to_right_},
+          {"to_left", to_left_},
+          {"tip_angle", tip_angle_},
+          {"ahead", over_tips_ahead_},
+          {"behind", over_tips_behind_}};
 }
 
 void ClearanceAnalysis::restore(const nlohmann::json& s) {
   s.at("bore").get_to(bore_), s.at("t_s").get_to(t_s_), s.at("tip_fraction").get_to(tip_fraction_);
   s.at("intermesh").get_to(intermesh_particles_);
   s.at("to_right").get_to(to_right_), s.at("to_left").get_to(to_left_);
+  s.at("tip_angle").get_to(tip_angle_);
+  s.at("ahead").get_to(over_tips_ahead_), s.at("behind").get_to(over_tips_behind_);
 }
 
 }  // namespace twinmix::analysis

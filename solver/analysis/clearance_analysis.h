@@ -5,7 +5,10 @@
 //   lands of the flights and kneading tips): the fluid volume there over their volume;
 // - the intermeshing gap, within g of both impellers: the fluid particles there;
 // - the fluid particles that changed bore (left x < 0, right x > 0) since the previous output,
-//   by direction, per second of simulated time.
+//   by direction, per second of simulated time;
+// - the fluid particles that passed over a tip of their bore's impeller since the previous
+//   output (their angle about its axis, in the frame of the slice they are in, crossed a tip's
+//   line), ahead of the impeller's turn or behind it, per second.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +34,9 @@ class ClearanceAnalysis : public Analysis {
   // Where a point is: in a tip clearance, in the intermeshing gap, or neither.
   enum class Region : std::uint8_t { None, Tip, Intermesh };
   Region region_of(const Eigen::Vector3d& p, double t_s) const;
+  // The angle of p about its bore's impeller axis in the frame of that impeller's slice at z
+  // (its tips along 0 and pi), in (-pi, pi].
+  double slice_frame_angle(const Eigen::Vector3d& p, int bore, double t_s) const;
   double tip_region_volume(double t_s) const;
 
   geometry::ExtruderGeometry geometry_;
@@ -40,6 +46,8 @@ class ClearanceAnalysis : public Analysis {
   std::vector<double> t_s_, tip_fraction_;
   std::vector<std::int64_t> intermesh_particles_;
   std::int64_t to_right_ = 0, to_left_ = 0;
+  std::vector<double> tip_angle_;  // by identity: the unwrapped slice-frame angle
+  std::int64_t over_tips_ahead_ = 0, over_tips_behind_ = 0;
 };
 
 }  // namespace twinmix::analysis

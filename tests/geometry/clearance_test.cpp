@@ -105,5 +105,29 @@ TEST(Clearances, AParticleThatChangesBoreIsCountedOnceByDirection) {
   ASSERT_EQ(c["t_s"].size(), 2u);
 }
 
+TEST(Clearances, AParticlePassingATipIsCountedByItsDirection) {
+  const scene::Scene scene = testing::on_lattice({{"geometry", {{"element", "screw"}}},
+                                                  {"resolution", {{"dp_mm", kDp * 1e3}}}});
+  const ExtruderGeometry g(scene);
+  const Impeller& left = g.impeller(0);
+  const double z = 0.01, r = 0.022;
+  // Just short of the tip line at pi in the left impeller's slice frame, then just past it.
+  auto at = [&](double phi) {
+    const double th = phi + left.slice_angle_rad(z, 0);
+    return Eigen::Vector3d(left.axis().x() + r * std::cos(th), left.axis().y() + r * std::sin(th), z);
+  };
+  ASSERT_LT(at(M_PI).x(), -0.01);  // well inside the left bore
+  const sph::Simulation before(scene, fluid_at({at(M_PI - 0.1), at(M_PI + 0.1), at(0.5)}));
+  analysis::ClearanceAnalysis a(scene, before);
+  a.at_output(before);
+  const sph::Simulation after(scene, fluid_at({at(M_PI + 0.1), at(M_PI - 0.1), at(0.7)}));
+  analysis::ClearanceAnalysis b(scene, after);
+  b.restore(a.state());
+  const json c = clearances_of(b, after);
+  EXPECT_EQ(c["over_tips_ahead"], 1);   // the first, with the turn
+  EXPECT_EQ(c["over_tips_behind"], 1);  // the second, against it; the third stays in its channel
+  EXPECT_EQ(c["bore_changes_to_right"], 0);
+}
+
 }  // namespace
 }  // namespace twinmix::geometry
