@@ -59,7 +59,7 @@ class Server {
   explicit Server(const TempDir& dir) {
     pid_ = orchestrator::testing::spawn(
         {kTwinmix, "serve", "--db", dir / "serve.db", "--port", "0", "--token", kToken,
-         "--max-body-bytes", std::to_string(kMaxBodyBytes), "--web",
+         "--max-body-bytes", std::to_string(kMaxBodyBytes), "--max-run-memory-mb", "8192", "--web",
          std::string(TWINMIX_SOURCE_DIR) + "/web"},
         dir / "serve.out", dir / "serve.err");
     const std::regex listening(R"(http://127\.0\.0\.1:(\d+)/)");

@@ -278,7 +278,7 @@ inline std::vector<BadInput> bad_inputs() {
   no_tier.tier = "paper";
   cases.push_back(no_tier);
 
-  // --- HTTP: a running `twinmix serve --token T --max-body-bytes 4096`
+  // --- HTTP: a running `twinmix serve --token T --max-body-bytes 4096 --max-run-memory-mb 8192`
   const std::string good = json{{"study", good_study()}}.dump();
   BadInput oversize = http("oversize body (over --max-body-bytes)",
                            json{{"study", good_study()}, {"pad", std::string(5000, 'x')}}.dump(),
@@ -317,6 +317,11 @@ inline std::vector<BadInput> bad_inputs() {
   cases.push_back(http("a bad study",
                        json{{"study", json::parse(with_axes({{"fluid.fill_fraction", {0}}}))}}.dump(),
                        400, "axes[\"fluid.fill_fraction\"][0]", "0 is out of range [0.01, 1]"));
+  cases.push_back(http("a study beyond the machine (dp 0.001 mm)",
+                       json{{"study", json::parse(R"({"name": "tiny-dp", "base": {"geometry":
+                             {"element": "kneading"}, "resolution": {"dp_mm": 0.001}},
+                             "axes": {"geometry.stagger_deg": [30]}})")}}.dump(),
+                       400, "points[0]", "would need about 1.59e+14 fluid"));
   cases.push_back(get("unknown study id", "/api/studies/no-such-study", 404, "no study no-such-study"));
   cases.push_back(get("bad run id (not hex)", "/api/runs/XYZ!", 404, "no run XYZ!"));
   cases.push_back(get("over-long run id", "/api/runs/" + std::string(300, 'a'), 404, "no run aaaa"));
