@@ -62,6 +62,14 @@ SweepChange sweep_change(const Studies& s, const std::string& study, const std::
   return out;
 }
 
+// Both volumes' relative changes as measured and shown, "over the leads" or "over the gaps".
+Outcome change_shown(const SweepChange& c, const std::string& over) {
+  Outcome out;
+  out.measured = {{"relative_change_one", c.one}, {"relative_change_two", c.two}};
+  out.summary = "relative change of k over the " + over + ": V2 " + fmt(c.two) + " vs V1 " + fmt(c.one);
+  return out;
+}
+
 }  // namespace
 
 Outcome kneading_faster_than_screws(const Studies& s) {
@@ -199,9 +207,7 @@ Outcome pitch_increases_mixing(const Studies& s) {
 Outcome pitch_axial_stronger(const Studies& s) {
   const SweepChange c = sweep_change(s, "fig10", "geometry.lead_mm", kLeads_mm);
   if (c.failure) return *c.failure;
-  Outcome out;
-  out.measured = {{"relative_change_one", c.one}, {"relative_change_two", c.two}};
-  out.summary = "relative change of k over the leads: V2 " + fmt(c.two) + " vs V1 " + fmt(c.one);
+  Outcome out = change_shown(c, "leads");
   out.verdict = ordered(c.two, c.one, kRelativeChangeSlack);
   if (out.verdict == std::string(kVerdictInconclusive)) out.note = "within the slack of 0.05";
   return out;
@@ -264,9 +270,7 @@ Outcome gap_increases_kneading_cross(const Studies& s) {
 Outcome gap_kneading_axial_weak(const Studies& s) {
   const SweepChange c = sweep_change(s, "fig12", "geometry.gap_mm", kGaps_mm);
   if (c.failure) return *c.failure;
-  Outcome out;
-  out.measured = {{"relative_change_one", c.one}, {"relative_change_two", c.two}};
-  out.summary = "relative change of k over the gaps: V2 " + fmt(c.two) + " vs V1 " + fmt(c.one);
+  Outcome out = change_shown(c, "gaps");
   out.verdict = std::abs(c.two) <= std::max(0.5 * c.one, 0.1) ? kVerdictHolds : kVerdictFails;
   return out;
 }

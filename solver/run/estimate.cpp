@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "solver/geometry/extruder_geometry.h"
+#include "solver/geometry/wall_layers.h"
+#include "solver/validation/flow_geometry.h"
 
 namespace twinmix::run {
 namespace {
@@ -14,12 +16,6 @@ constexpr int kGridX = 400, kGridY = 200;
 // A boundary counted on a grid by its cell edges is 4 / pi times as long as it is, on average
 // over its directions.
 constexpr double kManhattanOverEuclid = 4 / M_PI;
-
-int wall_layers(const scene::Scene& scene) {
-  if (scene.wall.model == "monaghan") return 1;
-  if (scene.wall.layers > 0) return scene.wall.layers;
-  return static_cast<int>(std::ceil(2 * scene.resolution.h_over_dp - 1e-9));
-}
 
 struct Section {
   double free_area_m2 = 0, wall_length_m = 0;
@@ -58,16 +54,14 @@ Section extruder_section(const geometry::ExtruderGeometry& g) {
 RunEstimate estimate(const scene::Scene& scene) {
   const double dp = scene.resolution.dp_mm * kMm;
   const scene::GeometryParams& geo = scene.geometry;
-  const int layers = wall_layers(scene);
+  const double layers = double(geometry::wall_layer_depths_m(scene).size());
   RunEstimate e;
   if (geo.element == "channel" || geo.element == "annulus") {
-    const double length = geo.periodic_length_mm > 0
-                              ? geo.periodic_length_mm * kMm
-                              : (std::floor(6 * scene.resolution.h_over_dp) + 1) * dp;
+    const double length = validation::periodic_length_m(scene);
     if (geo.element == "channel") {
       const double h = geo.channel_height_mm * kMm;
       e.fluid_particles = h * length * length / (dp * dp * dp);
-      e.wall_particles = 2.0 * layers * length * length / (dp * dp);
+      e.wall_particles = 2 * layers * length * length / (dp * dp);
     } else {
       const double r1 = geo.inner_radius_mm * kMm, r2 = geo.outer_radius_mm * kMm;
       e.fluid_particles = M_PI * (r2 * r2 - r1 * r1) * length / (dp * dp * dp);
