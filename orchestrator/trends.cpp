@@ -39,9 +39,6 @@ Basis basis_of(const trends::Studies& studies, const std::vector<std::string>& n
 
 json number_or_null(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
-// The paper's density promise (section 3) that a verdict's runs are held to.
-constexpr double kPaperDensityDeviation = 0.01;
-
 }  // namespace
 
 json evaluate_trends(const Store& store, const std::string& tier) {
@@ -61,7 +58,7 @@ json evaluate_trends(const Store& store, const std::string& tier) {
                      " s are shorter than the claim's minimum window of " +
                      trends::fmt(claim.min_window_s) + " s";
     }
-    const bool beyond = basis.density && *basis.density > kPaperDensityDeviation;
+    const bool beyond = basis.density && *basis.density > trends::kPaperDensityDeviation;
     if (beyond && outcome.verdict != kVerdictNotRun) {
       outcome.note += std::string(outcome.note.empty() ? "" : "; ") +
                       "rests on runs beyond the paper's 1 % density variation (" +

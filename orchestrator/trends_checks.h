@@ -22,6 +22,10 @@ inline constexpr double kRelativeChangeSlack = 0.05;
 inline constexpr double kPaperMixingLength_mm = 2.25;
 inline constexpr double kLengthTolerance = 0.01;
 
+// The paper's promise of section 3: c = 10 V keeps density variations below 1 %; a verdict's
+// runs are held to it (density_below_1pct, and the note beside every verdict).
+inline constexpr double kPaperDensityDeviation = 0.01;
+
 std::string fmt(double v);
 std::string fmt(const std::optional<double>& v);
 nlohmann::json num(const std::optional<double>& v);

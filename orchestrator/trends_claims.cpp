@@ -26,9 +26,6 @@ constexpr double kLinearWindow_s = 20;
 constexpr double kBuildUpWindow_s = 20;
 constexpr double kEarlyWindow_s = 5;
 
-// The paper's promise of section 3: c = 10 V keeps density variations below 1 %.
-constexpr double kPaperDensityDeviation = 0.01;
-
 Outcome density_below_1pct(const Studies& s) {
   std::optional<double> largest;
   std::size_t runs = 0;
