@@ -77,6 +77,10 @@ orc::AdmissionLimits admission_flags(const Args& args) {
     limits.max_memory_bytes =
         double(int_flag(args, "--max-run-memory-mb", 0, 1, kMaxMemoryMb)) * double(1 << 20);
   }
+  if (has_flag(args, "--max-run-core-hours")) {
+    constexpr double kSecondsPerHour = 3600;
+    limits.max_core_seconds = number_flag(args, "--max-run-core-hours", 0, 1e-3, 1e12) * kSecondsPerHour;
+  }
   limits.max_runs = std::size_t(int_flag(args, "--max-study-runs", int(limits.max_runs), 1, kMaxRuns));
   limits.allow_large = has_flag(args, "--allow-large-study");
   return limits;

@@ -34,10 +34,13 @@ constexpr const char* kUsage =
     "                     [--cors-origin ORIGIN] [--max-body-bytes B] [--http-threads H]\n"
     "                     [--runs-dir DIR] [--backend local|slurm] [--partition P] [--account A]\n"
     "                     [--slurm-poll-s S] [--checkpoint-every-s WALL_S (default 600)]\n"
-    "                     [--memory-limit-mb MB (local workers; default none)]\n"
+    "                     [--memory-limit-mb MB (local workers' address space; default from\n"
+    "                      each run's estimate: 2 x its memory + 256 MiB + 192 MiB a thread)]\n"
     "                     [--keep-alive-requests R (requests per connection; default 1)]\n"
     "                     [--max-event-streams S (open /api/events at once; default H / 2)]\n"
+    "                     [--max-connections-per-client C (default H / 4)]\n"
     "                     [--max-run-memory-mb MB (default half the machine's)] [--max-study-runs N]\n"
+    "                     [--max-run-core-hours H (default a week of all cores)]\n"
     "  Binding to an address other than loopback requires --token; mutating requests then need\n"
     "  'Authorization: Bearer T'. --web defaults to the web/ folder of the source tree.\n";
 
@@ -82,6 +85,9 @@ int serve_command(const Args& args) {
       args, "--keep-alive-requests", int(orc::HttpOptions::kDefaultKeepAliveMaxRequests), 1, 1000000));
   http.max_event_streams =
       std::size_t(int_flag(args, "--max-event-streams", int(http.threads / 2), 1, 4096));
+  if (has_flag(args, "--max-connections-per-client"))  // else a quarter of the threads
+    http.max_connections_per_client =
+        std::size_t(int_flag(args, "--max-connections-per-client", 0, 1, 4096));
   http.trends = orc::trends_for_study;
   http.admission = admission_flags(args);
 

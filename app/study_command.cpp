@@ -40,9 +40,11 @@ constexpr const char* kUsage =
     "                     [--max-attempts K] [--runs-dir DIR] [--dry-run]\n"
     "                     [--backend local|slurm] [--partition P] [--account A]\n"
     "                     [--slurm-poll-s S] [--checkpoint-every-s WALL_S (default 600)]\n"
-    "                     [--memory-limit-mb MB (local workers; default none)]\n"
+    "                     [--memory-limit-mb MB (local workers' address space; default from\n"
+    "                      each run's estimate: 2 x its memory + 256 MiB + 192 MiB a thread)]\n"
     "                     [--max-run-memory-mb MB (refuse runs estimated beyond; default half\n"
-    "                      the machine's memory)] [--max-study-runs N (1000)] [--allow-large-study]\n"
+    "                      the machine's memory)] [--max-run-core-hours H (default a week of\n"
+    "                      all cores)] [--max-study-runs N (1000)] [--allow-large-study]\n"
     "       twinmix study explain RUN_ID --db FILE\n"
     "       twinmix study cancel STUDY --db FILE\n";
 

@@ -36,6 +36,9 @@ struct LaunchRequest {
   std::string study;  // the study it was claimed for ("name-id"): a cluster's job name
   double checkpoint_every_s = io::kDefaultCheckpointEveryS;  // twinmix run --checkpoint-every-s
   std::filesystem::path packing_cache = {};  // twinmix run --packing-cache: shared by a store's runs
+  // The address space the run may map (RLIMIT_AS) unless the backend is given one of its own;
+  // 0: none. The scheduler sets it from the run's estimate (admission.h).
+  double memory_limit_bytes = 0;
 };
 
 // The packed starts every run of a store shares (one per geometry and resolution), beside the

@@ -16,6 +16,10 @@ void send_error(httplib::Response& res, int status, const std::string& message,
   send_json(res, status, {{"error", error}});
 }
 
+std::string error_body(int status, const std::string& message) {
+  return nlohmann::json{{"error", {{"status", status}, {"message", message}}}}.dump();
+}
+
 std::string default_error_message(int status) {
   switch (status) {
     case 400:

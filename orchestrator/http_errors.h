@@ -15,5 +15,9 @@ void send_error(httplib::Response& res, int status, const std::string& message,
                 const nlohmann::json& details = nullptr);
 // The error body for a status with no message of its own (413, 404 of an unknown path, ...).
 std::string default_error_message(int status);
+// The body of an error as send_error writes it.
+std::string error_body(int status, const std::string& message);
+// The Retry-After of a 503 for a limit that frees up (event streams, a client's connections).
+inline constexpr int kRetryAfter_s = 5;
 
 }  // namespace twinmix::orchestrator

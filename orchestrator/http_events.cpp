@@ -13,7 +13,6 @@ namespace {
 using nlohmann::json;
 
 constexpr std::size_t kEventsPerBatch = 200;
-constexpr int kRetryAfter_s = 5;
 
 const char* kind_name(SchedulerEvent::Kind kind) {
   switch (kind) {
@@ -115,13 +114,14 @@ EventHub::Snapshot EventHub::wait(std::uint64_t since, std::chrono::milliseconds
   return out;
 }
 
-void serve_events(const Store& store, EventHub& hub, const httplib::Request& req,
+bool serve_events(const Store& store, EventHub& hub, const httplib::Request& req,
                   httplib::Response& res, std::size_t max_streams) {
   if (!hub.try_open(max_streams)) {
     res.set_header("Retry-After", std::to_string(kRetryAfter_s));
-    return send_error(res, 503,
-                      "too many event streams open (" + std::to_string(max_streams) +
-                          "); retry later or poll /api/studies");
+    send_error(res, 503,
+               "too many event streams open (" + std::to_string(max_streams) +
+                   "); retry later or poll /api/studies");
+    return false;
   }
   auto state = std::make_shared<StreamState>();
   state->last_event_id = parse_event_id(req.has_param("after") ? req.get_param_value("after")
@@ -156,6 +156,7 @@ void serve_events(const Store& store, EventHub& hub, const httplib::Request& req
         return true;
       },
       [&hub](bool) { hub.release(); });
+  return true;
 }
 
 }  // namespace twinmix::orchestrator

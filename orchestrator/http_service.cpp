@@ -25,6 +25,8 @@ using httplib::Response;
 // cpp-httplib listens with a backlog of 5, which drops connections when many clients connect at
 // once; the socket is listened on again with this backlog once bound.
 constexpr int kListenBacklog = 512;
+// A client address may hold this share of the server threads (1 / 4) unless configured.
+constexpr std::size_t kThreadsPerClientShare = 4;
 constexpr std::size_t kMaxIdLength = 128;
 
 bool is_hex_id(const std::string& id) {
@@ -56,7 +58,12 @@ json submit_json(const SubmitOutcome& o) {
 }  // namespace
 
 HttpService::HttpService(Store& store, Scheduler& scheduler, HttpOptions options)
-    : store_(store), scheduler_(scheduler), options_(std::move(options)) {
+    : store_(store),
+      scheduler_(scheduler),
+      options_(std::move(options)),
+      server_(options_.max_connections_per_client
+                  ? options_.max_connections_per_client
+                  : std::max<std::size_t>(1, options_.threads / kThreadsPerClientShare)) {
   if (!is_loopback_host(options_.host) && options_.token.empty())
     throw std::invalid_argument("binding to " + options_.host +
                                 " (not loopback) requires --token: every mutating request must "
@@ -148,6 +155,7 @@ void HttpService::routes() {
   });
 
   server_.set_pre_routing_handler([this](const Request& req, Response& res) {
+    server_.request_started();  // its connection is no longer idle: never evicted now
     apply_cors(req, res, options_.cors_origin);
     res.set_header("X-Content-Type-Options", "nosniff");
     // A body must declare its length: cpp-httplib 0.11 applies the body limit to Content-Length
@@ -214,9 +222,11 @@ void HttpService::routes() {
   server_.Get(R"(/api/runs/([^/]+)/curves)",
               [this](const Request& req, Response& res) { curves(req, res); });
   server_.Get("/api/events", [this](const Request& req, Response& res) {
-    serve_events(reader(), events_, req, res,
-                 options_.max_event_streams ? options_.max_event_streams
-                                            : std::max<std::size_t>(1, options_.threads / 2));
+    // A stream has its own cap, and leaves its client's connection count.
+    if (serve_events(reader(), events_, req, res,
+                     options_.max_event_streams ? options_.max_event_streams
+                                                : std::max<std::size_t>(1, options_.threads / 2)))
+      server_.became_event_stream();
   });
   server_.Options(R"(/api/.*)", [this](const Request&, Response& res) {
     res.status = options_.cors_origin.empty() ? 404 : 204;

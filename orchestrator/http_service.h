@@ -19,7 +19,7 @@
 #include "orchestrator/http_cache.h"
 #include "orchestrator/admission.h"
 #include "orchestrator/http_events.h"
-#include "orchestrator/http_in_process.h"
+#include "orchestrator/http_server.h"
 #include "orchestrator/scheduler.h"
 #include "orchestrator/store.h"
 
@@ -48,15 +48,16 @@ struct HttpOptions {
   // a new stream gets 503 with Retry-After, so that the other endpoints keep their threads.
   // 0: half the threads.
   std::size_t max_event_streams = 0;
+  // Connections one client address may hold at once (http_server.h); beyond it 503 with
+  // Retry-After before anything is read. 0: a quarter of the threads.
+  std::size_t max_connections_per_client = 0;
   // Read-only connections the handlers read through (WAL: never blocked by the scheduler's
   // writes, nor by each other), each with the answers it gave while the database was unchanged;
   // 0 reads through the writing Store, and keeps no answers.
   std::size_t read_connections = 4;
-  // Requests one connection may carry (1: every response closes its connection). cpp-httplib
-  // 0.11 waits for a kept-alive connection's next request by polling its socket every 11 ms:
-  // each idle kept-alive connection costs about 90 wake-ups a second, more than reconnecting
-  // for each request unless a client polls faster than about 3 times a second
-  // (docs/performance.md, "HTTP load").
+  // Requests one connection may carry (1: every response closes its connection). An idle
+  // kept-alive connection holds a server thread while it waits for its next request (measured
+  // with cpp-httplib's own loop, which polled every 11 ms: docs/performance.md, "HTTP load").
   std::size_t keep_alive_max_requests = kDefaultKeepAliveMaxRequests;
   TrendEvaluator trends;  // empty: /trends answers 501
   // What a submitted study may ask of the machine (admission.h); allow_large is per request.
@@ -82,6 +83,7 @@ class HttpService {
   int port() const { return port_; }
   // Feed it from the Scheduler's listener.
   EventHub& events() { return events_; }
+  const ClientConnections& connections() const { return server_.connections(); }
   // Answers one raw HTTP request in memory, through the same routes as the socket (no start()
   // needed): the fuzzer and the reliability tests use it.
   std::string answer(const std::string& raw_request) { return server_.answer(raw_request); }
@@ -114,7 +116,7 @@ class HttpService {
   mutable std::atomic<std::size_t> next_reader_{0};
   HttpOptions options_;
   EventHub events_;
-  InProcessServer server_;
+  HttpServer server_;
   std::thread thread_;
   int port_ = 0;
   int listen_fd_ = -1;

@@ -133,9 +133,11 @@ std::string LocalBackend::launch(const LaunchRequest& request) {
     if (null_fd >= 0) ::close(null_fd);
     throw BackendError("cannot create the child's pipes: " + error);
   }
+  // The backend's own limit (--memory-limit-mb) where one is set, else the run's from its estimate.
   rlimit memory_limit{RLIM_INFINITY, RLIM_INFINITY};
-  if (options_.memory_limit_bytes > 0)
-    memory_limit.rlim_cur = memory_limit.rlim_max = rlim_t(options_.memory_limit_bytes);
+  const double limit_bytes =
+      options_.memory_limit_bytes > 0 ? double(options_.memory_limit_bytes) : request.memory_limit_bytes;
+  if (limit_bytes > 0) memory_limit.rlim_cur = memory_limit.rlim_max = rlim_t(limit_bytes);
   errno = 0;
   const int own_nice = ::getpriority(PRIO_PROCESS, 0);  // -1 is a valid niceness: errno tells
   const int child_nice = std::min(kMaxNice, (errno == 0 ? own_nice : 0) + options_.nice);

@@ -23,9 +23,10 @@ struct LocalBackendOptions {
   std::filesystem::path executable;  // the twinmix program
   std::size_t slots = 1;
   std::chrono::milliseconds stop_grace{3000};  // SIGTERM, then SIGKILL after this long
-  // Address-space limit of each child (RLIMIT_AS); 0: none. A run that needs more fails with its
-  // own "out of memory" error instead of pushing the machine, and the service with it, into swap
-  // or the OOM killer.
+  // Address-space limit of each child (RLIMIT_AS); 0: each run's own from its estimate
+  // (LaunchRequest::memory_limit_bytes; none where that is 0). A run that needs more fails with
+  // its own "out of memory" error instead of pushing the machine, and the service with it, into
+  // swap or the OOM killer.
   std::size_t memory_limit_bytes = 0;
   // Added to each child's niceness (setpriority; at most 19): on cores the runs saturate, the
   // service's HTTP threads then preempt them rather than wait behind them. 0: as this process.

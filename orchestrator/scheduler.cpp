@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "orchestrator/admission.h"
 #include "orchestrator/clock.h"
 #include "orchestrator/provenance.h"
 #include "orchestrator/result_file.h"
@@ -224,7 +225,8 @@ void Scheduler::launch_queued() {
                                 options_.threads_per_run,
                                 study_of(claim->run_id),
                                 options_.checkpoint_every_s,
-                                packing_cache_of(runs_root_)};
+                                packing_cache_of(runs_root_),
+                                run_memory_limit_bytes(claim->scene, options_.threads_per_run)};
     active->command = backend_->command_line(request);
     try {
       dir.prepare(claim->scene);

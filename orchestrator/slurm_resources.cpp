@@ -16,8 +16,8 @@ SlurmResources resources_for_run(const CostEstimate& cost, int threads) {
   out.cpus_per_task = std::max(1, threads);
   if (!cost.error.empty()) return out;
   const double particles = double(cost.particles_fluid + cost.particles_wall);
-  out.memory_mb = kBaseMemoryMb +
-                  std::int64_t(std::ceil(particles * kPlaceholderBytesPerParticle / kBytesPerMb));
+  out.memory_mb = kBaseMemoryMb + std::int64_t(std::ceil(kRunMemoryLimitOverEstimate * particles *
+                                                         run::kRunBytesPerParticle / kBytesPerMb));
   const double wall_s = cost.core_seconds / double(out.cpus_per_task);
   out.time_limit_min = std::max(
       kMinTimeLimitMin, std::int64_t(std::ceil(wall_s * kTimeLimitMargin / kSecondsPerMinute)));

@@ -6,13 +6,13 @@
 
 #include <cstdint>
 
+#include "orchestrator/admission.h"
 #include "orchestrator/cost_model.h"
 
 namespace twinmix::orchestrator {
 
-// PLACEHOLDERS like the cost model's, to be replaced by measured figures: the memory of one
-// particle (fields, neighbour lists, analysis) and of the program around the particles.
-constexpr double kPlaceholderBytesPerParticle = 8192;
+// Memory: the program around the particles, plus kRunMemoryLimitOverEstimate times the measured
+// resident bytes per particle of a run (run::kRunBytesPerParticle), as the local runs' limit.
 constexpr std::int64_t kBaseMemoryMb = 512;
 // The time limit is this many times the estimated wall time, and at least kMinTimeLimitMin. The
 // cost model is measured on an idle core (docs/performance.md); a node shared with other jobs

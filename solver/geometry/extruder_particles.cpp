@@ -308,6 +308,14 @@ double free_fall_speed_m_s(double gravity_m_s2, double depth_m) {
   return std::sqrt(2 * gravity_m_s2 * std::max(0.0, depth_m));
 }
 
+double extruder_flow_speed_m_s(const scene::Scene& scene, const ExtruderGeometry& g) {
+  const double speed = std::abs(g.omega_rad_s()) * g.profile().tip_radius_m();
+  if (scene.fluid.fill_fraction >= 1) return speed;
+  const double pool_depth_m = fill_level_m(g, scene.fluid.fill_fraction) + g.barrel().bore_radius_m();
+  return std::max({speed, kGravityWaveSpeed_m_s,
+                   free_fall_speed_m_s(scene.fluid.gravity_m_s2, pool_depth_m)});
+}
+
 ExtruderParticles build_extruder_particles(const scene::Scene& scene, const StartOptions& start) {
   const auto errors = check_extruder(scene);
   if (!errors.empty()) throw std::invalid_argument(scene::format_errors(errors));
@@ -328,11 +336,7 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene, const Star
   s.body_force_m_s2 = partial ? Eigen::Vector3d(0, -gravity, 0) : Eigen::Vector3d::Zero();
   out.fill_level_m = fill_level_m(g, scene.fluid.fill_fraction);
   const double pool_depth_m = partial ? out.fill_level_m + g.barrel().bore_radius_m() : 0;
-  s.max_speed_m_s = std::abs(g.omega_rad_s()) * g.profile().tip_radius_m();
-  if (partial) {
-    s.max_speed_m_s = std::max({s.max_speed_m_s, kGravityWaveSpeed_m_s,
-                                free_fall_speed_m_s(gravity, pool_depth_m)});
-  }
+  s.max_speed_m_s = extruder_flow_speed_m_s(scene, g);
   s.free_surface = partial;
   add_warnings(scene, g, s);
   add_compression_warning(scene, s, gravity * pool_depth_m);

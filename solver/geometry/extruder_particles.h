@@ -26,6 +26,10 @@ constexpr double kPromisedCompression = 0.01;
 // c = 10 V the hydrostatic compression g H / c^2 is then at most 0.5 % (docs/physics.md).
 double free_fall_speed_m_s(double gravity_m_s2, double depth_m);
 
+// V of eq. (5) for the scene's extruder: omega R_t, and for a partial fill the largest of that
+// and the speeds above.
+double extruder_flow_speed_m_s(const scene::Scene& scene, const ExtruderGeometry& geometry);
+
 // How a packed start (resolution.packed_start) is obtained: read from, or stored in,
 // packing_cache_dir ("" = none; a process also keeps the packings it computed); relax = false
 // gives its particles unrelaxed (the same count and time step: for estimates that need no more).

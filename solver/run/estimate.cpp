@@ -4,7 +4,10 @@
 #include <cmath>
 
 #include "solver/geometry/extruder_geometry.h"
+#include "solver/geometry/extruder_particles.h"
 #include "solver/geometry/wall_layers.h"
+#include "solver/sph/constants.h"
+#include "solver/sph/stages.h"
 #include "solver/validation/flow_geometry.h"
 
 namespace twinmix::run {
@@ -56,16 +59,19 @@ RunEstimate estimate(const scene::Scene& scene) {
   const scene::GeometryParams& geo = scene.geometry;
   const double layers = double(geometry::wall_layer_depths_m(scene).size());
   RunEstimate e;
+  sph::Setup flow;  // what the constants read of a setup: V (eq. 5), at rest and unforced at t = 0
   if (geo.element == "channel" || geo.element == "annulus") {
     const double length = validation::periodic_length_m(scene);
     if (geo.element == "channel") {
       const double h = geo.channel_height_mm * kMm;
       e.fluid_particles = h * length * length / (dp * dp * dp);
       e.wall_particles = 2 * layers * length * length / (dp * dp);
+      flow.max_speed_m_s = validation::channel_flow_speed_m_s(scene);
     } else {
       const double r1 = geo.inner_radius_mm * kMm, r2 = geo.outer_radius_mm * kMm;
       e.fluid_particles = M_PI * (r2 * r2 - r1 * r1) * length / (dp * dp * dp);
       e.wall_particles = 2 * M_PI * (r1 + r2) * layers * length / (dp * dp);
+      flow.max_speed_m_s = validation::annulus_flow_speed_m_s(scene);
     }
   } else {
     const geometry::ExtruderGeometry g(scene);
@@ -75,8 +81,12 @@ RunEstimate estimate(const scene::Scene& scene) {
     const double fluid_area = std::max(0.0, s.free_area_m2 - 0.5 * dp * s.wall_length_m);
     e.fluid_particles = scene.fluid.fill_fraction * fluid_area * g.length_m() / (dp * dp * dp);
     e.wall_particles = s.wall_length_m * layers * g.length_m() / (dp * dp);
+    flow.max_speed_m_s = geometry::extruder_flow_speed_m_s(scene, g);
   }
   e.memory_bytes = kRunBaseBytes + kRunBytesPerParticle * e.particles();
+  const sph::Constants k = sph::derive_constants(scene, flow);
+  e.time_step_s = sph::courant_time_step_s(k, k.rho0_kg_m3);
+  e.steps = e.time_step_s > 0 ? std::ceil(scene.time.end_s / e.time_step_s) : 0;
   return e;
 }
 

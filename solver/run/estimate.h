@@ -1,6 +1,7 @@
 // What a scene will need, estimated before anything of it is built (issue 22's admission
-// control): its fluid and wall particle counts from the free volume and the wall area at dp, and
-// the memory of its run. Cheap at any resolution (a fixed grid over one cross-section), so that a
+// control): its fluid and wall particle counts from the free volume and the wall area at dp, the
+// memory of its run, and its time step at t = 0 (eq. 7 at rho0, as the run's first step) and
+// steps to the end. Cheap at any resolution (a fixed grid over one cross-section), so that a
 // study at dp 0.001 mm is refused with its estimate instead of being built.
 #pragma once
 
@@ -17,6 +18,7 @@ inline constexpr double kRunBaseBytes = 64.0 * (1 << 20);
 struct RunEstimate {
   double fluid_particles = 0, wall_particles = 0;
   double memory_bytes = 0;
+  double time_step_s = 0, steps = 0;
   double particles() const { return fluid_particles + wall_particles; }
 };
 

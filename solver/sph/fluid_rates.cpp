@@ -62,12 +62,16 @@ double stable_time_step(const Particles& ps, const Constants& k) {
     rho_min = std::min(rho_min, ps.rho[i]);
     a2_max = std::max(a2_max, ps.ax[i] * ps.ax[i] + ps.ay[i] * ps.ay[i] + ps.az[i] * ps.az[i]);
   }
-  const double h = k.h_m;
-  // eq. (7): dt = 0.5 h / (c + 2 xi mu / (h rho)); the factor 0.5 is time.cfl.
-  const double dt_courant = k.cfl * h / (k.c_m_s + 2 * k.viscosity.xi * k.mu_pa_s / (h * rho_min));
+  const double dt_courant = courant_time_step_s(k, rho_min);
   const double a_max = std::sqrt(a2_max);
-  const double dt_force = a_max > 0 ? k.force_cfl * std::sqrt(h / a_max) : dt_courant;
+  const double dt_force = a_max > 0 ? k.force_cfl * std::sqrt(k.h_m / a_max) : dt_courant;
   return std::min(dt_courant, dt_force);
+}
+
+// eq. (7): dt = 0.5 h / (c + 2 xi mu / (h rho)); the factor 0.5 is time.cfl.
+double courant_time_step_s(const Constants& k, double rho_min_kg_m3) {
+  const double h = k.h_m;
+  return k.cfl * h / (k.c_m_s + 2 * k.viscosity.xi * k.mu_pa_s / (h * rho_min_kg_m3));
 }
 
 }  // namespace twinmix::sph

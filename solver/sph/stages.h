@@ -76,5 +76,7 @@ std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourList& list, do
 
 // Time step: eq. (7) with the acceleration criterion k sqrt(h / |a|max).
 double stable_time_step(const Particles& ps, const Constants& k);
+// Eq. (7) alone, at the smallest fluid density rho_min: dt = cfl h / (c + 2 xi mu / (h rho_min)).
+double courant_time_step_s(const Constants& k, double rho_min_kg_m3);
 
 }  // namespace twinmix::sph

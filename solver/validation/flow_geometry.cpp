@@ -59,12 +59,27 @@ sph::Setup build_channel(const scene::Scene& scene) {
   }
   s.bodies.resize(2);
   s.bodies[1].velocity_m_s = Eigen::Vector3d(scene.drive.wall_speed_m_s, 0, 0);
-  const double F = scene.drive.body_force_m_s2;
-  s.body_force_m_s2 = Eigen::Vector3d(F, 0, 0);
-  const double nu = scene.fluid.viscosity_pa_s / rho0;
-  const double u_poiseuille = nu > 0 ? std::abs(F) * H * H / (8 * nu) : 0;
-  s.max_speed_m_s = std::abs(scene.drive.wall_speed_m_s) + u_poiseuille;
+  s.body_force_m_s2 = Eigen::Vector3d(scene.drive.body_force_m_s2, 0, 0);
+  s.max_speed_m_s = channel_flow_speed_m_s(scene);
   return s;
+}
+
+double channel_flow_speed_m_s(const scene::Scene& scene) {
+  const double H = scene.geometry.channel_height_mm * kMm;
+  const double nu = scene.fluid.viscosity_pa_s / scene.fluid.density_kg_m3;
+  const double u_poiseuille = nu > 0 ? std::abs(scene.drive.body_force_m_s2) * H * H / (8 * nu) : 0;
+  return std::abs(scene.drive.wall_speed_m_s) + u_poiseuille;
+}
+
+double annulus_flow_speed_m_s(const scene::Scene& scene) {
+  const double R1 = scene.geometry.inner_radius_mm * kMm, R2 = scene.geometry.outer_radius_mm * kMm;
+  const double F = scene.drive.body_force_m_s2;
+  const double nu = scene.fluid.viscosity_pa_s / scene.fluid.density_kg_m3;
+  double u_axial = 0;
+  for (int k = 0; k <= 100 && nu > 0; ++k) {
+    u_axial = std::max(u_axial, std::abs(annular_poiseuille_u_z(R1 + (R2 - R1) * k / 100, R1, R2, F, nu)));
+  }
+  return std::hypot(std::abs(scene.drive.omega_rad_s) * R1, u_axial);
 }
 
 sph::Setup build_annulus(const scene::Scene& scene) {
@@ -107,14 +122,8 @@ sph::Setup build_annulus(const scene::Scene& scene) {
   s.bodies.resize(2);
   s.bodies[0].omega_rad_s = scene.drive.omega_rad_s;
   s.bodies[0].spin_up_s = scene.drive.spin_up_s;
-  const double F = scene.drive.body_force_m_s2;
-  s.body_force_m_s2 = Eigen::Vector3d(0, 0, F);
-  const double nu = scene.fluid.viscosity_pa_s / rho0;
-  double u_axial = 0;
-  for (int k = 0; k <= 100 && nu > 0; ++k) {
-    u_axial = std::max(u_axial, std::abs(annular_poiseuille_u_z(R1 + (R2 - R1) * k / 100, R1, R2, F, nu)));
-  }
-  s.max_speed_m_s = std::hypot(std::abs(scene.drive.omega_rad_s) * R1, u_axial);
+  s.body_force_m_s2 = Eigen::Vector3d(0, 0, scene.drive.body_force_m_s2);
+  s.max_speed_m_s = annulus_flow_speed_m_s(scene);
   return s;
 }
 

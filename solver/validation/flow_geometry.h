@@ -17,4 +17,9 @@ sph::Setup build_annulus(const scene::Scene& scene);
 // three neighbour cells of 2h.
 double periodic_length_m(const scene::Scene& scene);
 
+// V of eq. (5) for the validation flows: the moving wall plus the centre-line Poiseuille speed of
+// the body force (channel); the inner cylinder's speed and the axial Poiseuille peak (annulus).
+double channel_flow_speed_m_s(const scene::Scene& scene);
+double annulus_flow_speed_m_s(const scene::Scene& scene);
+
 }  // namespace twinmix::validation

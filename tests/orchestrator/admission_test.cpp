@@ -7,6 +7,8 @@
 
 #include "solver/run/estimate.h"
 #include "solver/run/run.h"
+#include "solver/sph/constants.h"
+#include "solver/sph/stages.h"
 #include "tests/orchestrator/http_support.h"
 
 namespace twinmix::orchestrator {
@@ -41,7 +43,41 @@ TEST(Admission, TheEstimateIsCloseToTheParticlesTheSetUpBuilds) {
     EXPECT_NEAR(e.wall_particles / wall, 1, 0.35) << user.dump() << ": " << e.wall_particles
                                                   << " vs " << wall;
     EXPECT_DOUBLE_EQ(e.memory_bytes, run::kRunBaseBytes + run::kRunBytesPerParticle * e.particles());
+    // The time step is the run's first (eq. 7 at the start's smallest density, which is rho0 up
+    // to the hydrostatic compression, below 1 %, of a viscous term below 1 % of c): within 1e-3.
+    const double first_step = sph::stable_time_step(setup.particles, sph::derive_constants(scene, setup));
+    EXPECT_NEAR(e.time_step_s / first_step, 1, 1e-3) << user.dump();
+    EXPECT_EQ(e.steps, std::ceil(scene.time.end_s / e.time_step_s));
   }
+}
+
+// A run of the paper's resolution (dp 0.75 mm, the kneading block, 60 s: issue 19 counts 27 548
+// steps and 6.6 h on 2 threads) is refused against a limit of one core-hour, naming its steps and
+// cost; the default limits (a week of the machine's cores) admit it.
+TEST(Admission, ARunBeyondTheCoreSecondsLimitIsRefusedWithItsEstimate) {
+  const ExpandedStudy paper = expand_study(json::parse(R"({"name": "paper-60s",
+      "base": {"geometry": {"element": "kneading"}, "resolution": {"dp_mm": 0.75},
+               "time": {"end_s": 60}},
+      "axes": {"geometry.stagger_deg": [30]}})"), "");
+  ASSERT_TRUE(paper.ok()) << format_study_errors(paper.errors);
+  const run::RunEstimate e = run::estimate(resolved(paper.points[0].scene));
+  EXPECT_NEAR(e.steps / 27548, 1, 0.02) << e.steps;
+  AdmissionLimits limits;
+  limits.max_core_seconds = 3600;
+  const auto errors = admit(paper, limits);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].scene_path, "time.end_s");
+  for (const char* needle : {"steps of", "to t = 60 s", "core-hours, beyond the 1 core-hours"})
+    EXPECT_NE(errors[0].reason.find(needle), std::string::npos) << needle << ": " << errors[0].reason;
+  EXPECT_TRUE(admit(paper, default_admission_limits()).empty());
+}
+
+TEST(Admission, ARunsDefaultMemoryLimitFollowsItsEstimate) {
+  const json scene = {{"geometry", {{"element", "kneading"}}}, {"resolution", {{"dp_mm", 3.0}}}};
+  const run::RunEstimate e = run::estimate(resolved(scene));
+  EXPECT_DOUBLE_EQ(run_memory_limit_bytes(scene, 4),
+                   2 * e.memory_bytes + kRunAddressSpaceBaseBytes + 4 * kRunAddressSpacePerThreadBytes);
+  EXPECT_EQ(run_memory_limit_bytes(json{{"geometry", {{"element", "no such"}}}}, 1), 0);
 }
 
 TEST(Admission, AStudyBeyondTheMachineIsRefusedWithItsEstimate) {

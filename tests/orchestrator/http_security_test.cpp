@@ -4,11 +4,13 @@
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -85,11 +87,22 @@ TEST(HttpSecurity, BodiesOverTheLimitAre413) {
   EXPECT_EQ(c.Get("/api/health")->status, 200);
 }
 
-// A raw loopback connection, for requests httplib's client would not send as they are.
+// A raw loopback connection, for requests httplib's client would not send as they are; from
+// `source` (another loopback address is another client).
 struct RawConnection {
   int fd = -1;
-  explicit RawConnection(int port) {
+  explicit RawConnection(int port, const char* source = nullptr) {
     fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    if (source) {
+      sockaddr_in from{};
+      from.sin_family = AF_INET;
+      ::inet_pton(AF_INET, source, &from.sin_addr);
+      if (::bind(fd, reinterpret_cast<sockaddr*>(&from), sizeof from) != 0) {
+        ::close(fd);
+        fd = -1;
+        return;
+      }
+    }
     sockaddr_in a{};
     a.sin_family = AF_INET;
     a.sin_port = htons(static_cast<std::uint16_t>(port));
@@ -180,6 +193,65 @@ TEST(HttpSecurity, IdleEventStreamsBeyondTheCapGet503AndHealthStaysQuick) {
     best_ms = std::min(best_ms, ms);
   }
   EXPECT_LT(best_ms, 100) << "with 200 idle event-stream connections open";
+}
+
+bool readable_within(int fd, int timeout_ms) {
+  pollfd p{fd, POLLIN, 0};
+  return ::poll(&p, 1, timeout_ms) > 0;
+}
+
+// 200 connections from one client that never send a byte, against its cap of 16: each one past
+// the cap evicts the client's oldest idle connection, which gets 503 with Retry-After; 16 stay
+// open. Meanwhile another client (127.0.0.1) gets /api/health within 100 ms, and so does a new
+// request of the same client (it evicts an idle one rather than wait behind it).
+TEST(HttpSecurity, IdleConnectionsBeyondAClientsCapAreEvictedWith503AndRequestsStayQuick) {
+  HttpOptions options;
+  options.threads = 32;
+  options.max_connections_per_client = 16;
+  ServiceFixture f(options);
+  std::vector<std::unique_ptr<RawConnection>> idle;
+  for (int i = 0; i < 200; ++i) {
+    idle.push_back(std::make_unique<RawConnection>(f.service->port(), "127.0.0.2"));
+    ASSERT_GE(idle.back()->fd, 0) << "cannot connect from 127.0.0.2";
+  }
+  int answered = 0, busy = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  std::vector<bool> seen(idle.size(), false);
+  while (answered < 184 && std::chrono::steady_clock::now() < deadline) {
+    for (std::size_t i = 0; i < idle.size(); ++i) {
+      if (seen[i] || !readable_within(idle[i]->fd, 0)) continue;
+      seen[i] = true;
+      ++answered;
+      const std::string answer = idle[i]->receive_some();
+      busy += answer.rfind("HTTP/1.1 503", 0) == 0 && answer.find("Retry-After: 5") != std::string::npos &&
+              answer.find("connections open") != std::string::npos;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(answered, 184);
+  EXPECT_EQ(busy, 184);
+  EXPECT_EQ(f.service->connections().counted("127.0.0.2"), 16u);
+  const auto quickest_health_ms = [&](const std::function<bool()>& ask) {
+    double best_ms = 1e9;
+    for (int i = 0; i < 5; ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      EXPECT_TRUE(ask());
+      best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(
+                                      std::chrono::steady_clock::now() - start).count());
+    }
+    return best_ms;
+  };
+  auto c = f.client();
+  EXPECT_LT(quickest_health_ms([&] {
+              const auto r = c.Get("/api/health");
+              return r && r->status == 200;
+            }), 100) << "another client, with 16 idle connections held by 127.0.0.2";
+  EXPECT_LT(quickest_health_ms([&] {
+              RawConnection same(f.service->port(), "127.0.0.2");
+              return same.send_all("GET /api/health HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n") &&
+                     same.receive_some().rfind("HTTP/1.1 200", 0) == 0;
+            }), 100) << "the same client, at its cap";
+  EXPECT_LE(f.service->connections().counted("127.0.0.2"), 16u);
 }
 
 // `twinmix serve` warns at start when the web folder lacks the scripts its charts need.

@@ -168,7 +168,7 @@ TEST(SlurmResources, MemoryAndTimeFromTheCostEstimateTheLargestCoversTheArray) {
   small.core_seconds = 1440;
   const SlurmResources one = resources_for_run(small, 4);
   EXPECT_EQ(one.cpus_per_task, 4);
-  EXPECT_EQ(one.memory_mb, kBaseMemoryMb + 1000);  // 128 000 particles x 8 KiB
+  EXPECT_EQ(one.memory_mb, kBaseMemoryMb + 245);  // 128 000 particles x 2 x 1000 B = 244.1 MiB
   EXPECT_EQ(one.time_limit_min, 60);               // 1440 core-s / 4 cores x 10 / 60
   CostEstimate tiny;
   tiny.particles_fluid = 10;

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "orchestrator/admission.h"
 #include "orchestrator/run_directory.h"
 #include "tests/reliability/fault_support.h"
 
@@ -67,6 +68,27 @@ TEST_F(FaultTest, RunOutOfMemoryFailsAloneWithItsReasonAndTheOthersComplete) {
   expect_completed(store, others);
   expect_integrity(store);
   expect_still_working(store, *s);
+}
+
+// With no limit configured, each run gets one from its estimate (admission.h): the channel run
+// here is estimated at well under 100 MiB, so its limit is about 0.6 GiB and the hog stops there.
+TEST_F(FaultTest, RunWithoutAConfiguredLimitGetsOneFromItsEstimate) {
+  orc::Store store(dir_ / "s.db");
+  auto s = scheduler(store, 1, /*max_attempts=*/1, /*memory_limit_bytes=*/0);
+  s->start();
+  const orc::ExpandedStudy grid = study("estimated", 1);
+  const double limit = orc::run_memory_limit_bytes(grid.points[0].scene, 1);
+  EXPECT_GT(limit, 400.0 * (1 << 20));
+  EXPECT_LT(limit, 800.0 * (1 << 20));
+  ::setenv("FAKE_HOG", grid.points[0].run_id.substr(0, 16).c_str(), 1);
+  s->submit(grid);
+  ASSERT_TRUE(s->wait_until_settled(grid.study_id, 60s));
+  EXPECT_EQ(store.run(grid.points[0].run_id)->status, RunStatus::Failed);
+  std::string tail;
+  for (const auto& e : store.events(0, 1000, grid.points[0].run_id))
+    if (e.kind == "failed") tail = e.detail.value("log_tail", "");
+  EXPECT_NE(tail.find("out of memory"), std::string::npos) << tail;
+  expect_integrity(store);
 }
 
 TEST_F(FaultTest, ReaderHoldingAReadTransactionBlocksNoResult) {
