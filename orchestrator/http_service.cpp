@@ -13,6 +13,7 @@
 #include "orchestrator/http_security.h"
 #include "orchestrator/http_static.h"
 #include "orchestrator/study.h"
+#include "solver/run/scene_picture.h"
 #include "solver/scene/json_text.h"
 
 namespace twinmix::orchestrator {
@@ -219,6 +220,8 @@ void HttpService::routes() {
   server_.Get(R"(/api/studies/([^/]+)/trends)",
               [this](const Request& req, Response& res) { trends(req, res); });
   server_.Get(R"(/api/runs/([^/]+))", [this](const Request& req, Response& res) { run(req, res); });
+  server_.Get(R"(/api/runs/([^/]+)/section\.svg)",
+              [this](const Request& req, Response& res) { section_picture(req, res); });
   server_.Get(R"(/api/runs/([^/]+)/curves)",
               [this](const Request& req, Response& res) { curves(req, res); });
   server_.Get("/api/events", [this](const Request& req, Response& res) {
@@ -336,15 +339,14 @@ void HttpService::study_runs(const Store& db, const Request& req, Response& res)
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
   const Page page = page_of(req);
   if (!page.error.empty()) return send_error(res, 400, page.error);
-  const auto rows = db.study_runs(record->study_id);
   json runs = json::array();
-  const std::size_t end = page.limit ? std::min(rows.size(), page.offset + page.limit) : rows.size();
-  for (std::size_t i = page.offset; i < end; ++i) runs.push_back(study_run_json(rows[i]));
+  for (const auto& row : db.study_runs(record->study_id, page.offset, page.limit))
+    runs.push_back(study_run_json(row));
   send_json(res, 200,
             {{"study_id", record->study_id},
              {"parameter_names", record->parameter_names},
              {"runs", runs},
-             {"total", rows.size()},
+             {"total", db.study_run_count(record->study_id)},
              {"offset", page.offset}});
 }
 
@@ -375,6 +377,26 @@ void HttpService::run(const Request& req, Response& res) {
   const auto record = is_hex_id(id) ? reader().run(id) : std::nullopt;
   if (!record) return send_error(res, 404, "no run " + id.substr(0, kMaxIdLength));
   send_json(res, 200, run_detail_json(reader(), *record));
+}
+
+// The run's cross-section (run::cross_section_svg): 404 for the validation elements.
+void HttpService::section_picture(const Request& req, Response& res) {
+  const std::string id = req.matches[1];
+  const auto record = is_hex_id(id) ? reader().run(id) : std::nullopt;
+  if (!record) return send_error(res, 404, "no run " + id.substr(0, kMaxIdLength));
+  const scene::Resolution scene = scene::resolve(record->scene);  // stored resolved: its checks pass
+  if (!scene.ok()) return send_error(res, 500, "the stored scene does not resolve: " + scene::format_errors(scene.errors));
+  std::string svg;
+  try {
+    svg = run::cross_section_svg(scene.scene);
+  } catch (const std::exception& e) {
+    return send_error(res, 404, std::string("no cross-section: ") + e.what());
+  }
+  if (svg.empty())
+    return send_error(res, 404, "a " + scene.scene.geometry.element + " has no extruder cross-section");
+  res.status = 200;
+  res.set_header("Cache-Control", "max-age=3600");  // a run's scene never changes
+  res.set_content(std::move(svg), "image/svg+xml");
 }
 
 void HttpService::curves(const Request& req, Response& res) {

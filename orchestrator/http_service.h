@@ -97,6 +97,7 @@ class HttpService {
   void trends(const httplib::Request& req, httplib::Response& res);
   void run(const httplib::Request& req, httplib::Response& res);
   void curves(const httplib::Request& req, httplib::Response& res);
+  void section_picture(const httplib::Request& req, httplib::Response& res);
   std::optional<StudyRecord> find_study(const Store& db, const std::string& id_or_name) const;
   // A read connection and the answers it gave.
   struct Reader {

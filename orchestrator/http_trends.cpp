@@ -3,12 +3,17 @@
 #include <algorithm>
 
 #include "orchestrator/trends.h"
+#include "orchestrator/trends_claims.h"
 
 namespace twinmix::orchestrator {
 
 nlohmann::json trends_for_study(const Store& store, const StudyRecord& study) {
   using nlohmann::json;
-  const json all = evaluate_trends(store, study.tier);
+  // The claims concern the paper's studies by name: another study is in none of them, and the
+  // whole store's evaluation (seconds beside a 10 000-run study) is not needed to say so.
+  const auto& names = trends::study_names();
+  const bool paper_study = std::find(names.begin(), names.end(), study.name) != names.end();
+  const json all = paper_study ? evaluate_trends(store, study.tier) : json::object();
   json claims = json::array();
   json counts = json::object();
   for (const auto& claim : all.value("claims", json::array())) {

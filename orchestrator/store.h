@@ -158,6 +158,11 @@ class Store {
   std::vector<StudyStatus> studies() const;
   std::optional<StudyStatus> study_status(const std::string& study_id) const;
   std::vector<StudyRunRecord> study_runs(const std::string& study_id) const;
+  // Points [offset, offset + limit) of them, in point order (limit 0: to the end), read alone:
+  // a page of a 10 000-run study costs a page.
+  std::vector<StudyRunRecord> study_runs(const std::string& study_id, std::size_t offset,
+                                         std::size_t limit) const;
+  std::size_t study_run_count(const std::string& study_id) const;
 
   // --- the life of a run (called by the Scheduler)
   std::optional<ClaimedRun> claim_next(const std::string& backend);

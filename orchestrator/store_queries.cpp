@@ -147,11 +147,24 @@ std::optional<StudyStatus> Store::study_status(const std::string& study_id) cons
 }
 
 std::vector<StudyRunRecord> Store::study_runs(const std::string& study_id) const {
+  return study_runs(study_id, 0, 0);
+}
+
+std::size_t Store::study_run_count(const std::string& study_id) const {
+  std::lock_guard lock(mutex_);
+  auto s = db_->prepare("SELECT COUNT(*) FROM study_runs WHERE study_id = ?");
+  s.bind(1, study_id);
+  return s.step() ? std::size_t(s.integer(0)) : 0;
+}
+
+std::vector<StudyRunRecord> Store::study_runs(const std::string& study_id, std::size_t offset,
+                                              std::size_t limit) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare(std::string("SELECT ") + kRunColumns +
                         ", sr.point, sr.parameters_json FROM study_runs sr JOIN runs r ON "
-                        "r.run_id = sr.run_id WHERE sr.study_id = ? ORDER BY sr.point");
-  s.bind(1, study_id);
+                        "r.run_id = sr.run_id WHERE sr.study_id = ? ORDER BY sr.point "
+                        "LIMIT ? OFFSET ?");
+  s.bind(1, study_id).bind(2, limit ? std::int64_t(limit) : std::int64_t(-1)).bind(3, std::int64_t(offset));
   std::vector<StudyRunRecord> out;
   while (s.step()) {
     StudyRunRecord rec;

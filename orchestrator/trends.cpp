@@ -173,6 +173,12 @@ json evaluate_convergence(const Store& store, const std::string& tier) {
 }
 
 json convergence_of_study(const Store& store, const StudyRecord& study) {
+  // Only a study with dp among its axes has two resolutions: another one's runs are not read.
+  const auto& axes = study.parameter_names;
+  if (std::find(axes.begin(), axes.end(), "resolution.dp_mm") == axes.end()) {
+    return {{"tier", study.tier}, {"study", study.name}, {"study_id", study.study_id},
+            {"reference_dp_mm", nullptr}, {"rows", json::array()}};
+  }
   return convergence_table(trends::load_study_by_id(store, study.study_id, study.name), study.tier);
 }
 

@@ -1,5 +1,6 @@
-// The twinmix dashboard: the list of studies and a page per study (runs, <M>(t) curves, trends,
-// error against run time for convergence studies). Live through /api/events (server-sent events)
+// The twinmix dashboard: the list of studies, a page per study (runs, <M>(t) curves, trends,
+// error against run time for convergence studies) and a page per run (its cross-section,
+// parameters, error indicators, provenance). Live through /api/events (server-sent events)
 // with a slow poll as fallback. No build step and no CDN: uPlot is served from /vendor/.
 'use strict';
 
@@ -198,7 +199,7 @@ async function renderStudy(id) {
       <td class="num">${seconds(r.wall_seconds ?? r.elapsed_s)}</td>
       <td class="indicators" data-run="${esc(r.run_id)}">${r.error ? `<span class="flag" title="${esc(r.error)}">⚠ ${esc(r.error.slice(0, 80))}</span>` : ''}
         ${(r.warnings || []).length ? `<span class="flag" title="${esc(r.warnings.join('\n'))}">${r.warnings.length} warning(s)</span>` : ''}</td>
-      <td><a href="/api/runs/${esc(r.run_id)}" class="muted">${esc(r.run_id.slice(0, 12))}</a></td>
+      <td><a href="#/run/${esc(r.run_id)}" class="muted">${esc(r.run_id.slice(0, 12))}</a></td>
     </tr>`).join('');
   const pages = document.getElementById('runs-pager');
   pages.innerHTML = pager('runsOffset', state.runsOffset, runs.length, runsRes.body.total, RUNS_PER_PAGE);
@@ -324,11 +325,70 @@ async function loadTrends(id) {
       <td class="verdict-${esc(String(c.verdict).replace(/\s+/g, '-'))}">${esc(c.verdict)}</td></tr>`).join('')}</tbody></table>`;
 }
 
+// ---------------------------------------------------------------- one run
+
+const SCENE_KEYS = ['geometry.element', 'geometry.pitch_mm', 'geometry.stagger_deg', 'geometry.gap_mm',
+  'geometry.handedness', 'fluid.fill_fraction', 'fluid.viscosity_pa_s', 'resolution.dp_mm', 'time.end_s', 'wall.model'];
+
+function sceneValue(scene, key) {
+  return key.split('.').reduce((o, k) => (o && typeof o === 'object' ? o[k] : undefined), scene);
+}
+
+async function renderRun(id) {
+  const { status, body: r } = await api(`/api/runs/${encodeURIComponent(id)}`);
+  if (state.route.name !== 'run' || state.route.id !== id) return;
+  if (status !== 200) { view.innerHTML = `<section><p class="errors">${esc(r.error?.message || `error ${status}`)}</p><p><a href="#/">all studies</a></p></section>`; return; }
+  if (!document.getElementById('run-summary')) {
+    // The picture is drawn once: a run's scene never changes.
+    view.innerHTML = `
+      <section><h2>Run <span class="muted">${esc(id)}</span></h2><div id="run-summary"></div></section>
+      <div class="charts">
+        <section class="chart"><h2>Cross-section</h2>
+          <img id="run-section" alt="the cross-section of the run's extruder at mid-length, impellers at their start angles"
+               src="/api/runs/${encodeURIComponent(id)}/section.svg">
+          <p class="muted" id="run-section-note">At mid-length, both impellers at their start angles, the fluid to its fill level
+            (<code>twinmix geometry SCENE --svg</code> also draws the particles).</p></section>
+        <section class="chart"><h2>Scene</h2><table id="run-scene"></table></section>
+      </div>
+      <section><h2>Error indicators</h2><div id="run-indicators"></div></section>
+      <section><h2>Provenance</h2><table id="run-provenance"></table>
+        <p><a href="/api/runs/${encodeURIComponent(id)}">the run as JSON</a> ·
+           <a href="/api/runs/${encodeURIComponent(id)}/curves?format=csv">&lt;M&gt;(t) as CSV</a></p></section>`;
+    document.getElementById('run-section').addEventListener('error', () => {
+      document.getElementById('run-section').hidden = true;
+      document.getElementById('run-section-note').textContent = 'This element has no extruder cross-section.';
+    });
+  }
+  const studies = (r.studies || []).map((s) => `<a href="#/study/${esc(s.study_id)}">study ${esc(s.study_id)}</a> point ${esc(s.point)}`).join(', ');
+  document.getElementById('run-summary').innerHTML = `
+    <p><span class="state ${esc(r.status)}" id="run-status">${esc(r.status)}</span> ${bar(r.progress, r.status, r.run_id)}
+      ${r.sim_time_s != null ? ` t = ${fmt(r.sim_time_s)} / ${fmt(r.end_time_s)} s` : ''}
+      ${r.wall_seconds != null ? ` · ${seconds(r.wall_seconds)} of wall time` : ''}
+      ${r.particles && r.particles.fluid != null ? ` · ${r.particles.fluid} fluid and ${r.particles.wall} wall particles` : ''}</p>
+    ${r.error ? `<p class="flag">⚠ ${esc(r.error)}</p>` : ''}
+    ${(r.warnings || []).map((w) => `<p class="warn">${esc(w)}</p>`).join('')}
+    <p class="muted">${studies || 'in no study'} · attempt ${esc(r.attempt)} of ${esc(r.max_attempts)}</p>`;
+  document.getElementById('run-scene').innerHTML = SCENE_KEYS.filter((k) => sceneValue(r.scene, k) !== undefined)
+    .map((k) => `<tr><td>${esc(k)}</td><td class="num">${esc(paramValue(sceneValue(r.scene, k)))}</td></tr>`).join('');
+  document.getElementById('run-indicators').innerHTML = indicatorTable(r.error_indicators || {}).replace('<details class="indicators">', '<details class="indicators" open>')
+    || '<p class="muted">none yet: they come with the run\'s result</p>';
+  // The last attempt's: code version, build and machine, one level of nesting shown flat.
+  const p = (r.provenance || []).slice(-1)[0] || {};
+  const flat = Object.entries(p).flatMap(([k, v]) => (v && typeof v === 'object' && !Array.isArray(v)
+    ? Object.entries(v).filter(([, w]) => typeof w !== 'object').map(([j, w]) => [`${k}.${j}`, w])
+    : (typeof v === 'object' ? [] : [[k, v]])));
+  document.getElementById('run-provenance').innerHTML = flat.length
+    ? flat.map(([k, v]) => `<tr><td>${esc(k.replace(/_/g, ' '))}</td><td>${esc(v)}</td></tr>`).join('')
+    : '<tr><td class="muted">recorded when the run starts</td></tr>';
+}
+
 // ---------------------------------------------------------------- routing and live updates
 
 function parseRoute() {
-  const m = location.hash.match(/^#\/study\/([^/]+)$/);
-  return m ? { name: 'study', id: decodeURIComponent(m[1]) } : { name: 'studies' };
+  const study = location.hash.match(/^#\/study\/([^/]+)$/);
+  if (study) return { name: 'study', id: decodeURIComponent(study[1]) };
+  const run = location.hash.match(/^#\/run\/([0-9a-f]+)$/);
+  return run ? { name: 'run', id: run[1] } : { name: 'studies' };
 }
 
 let refreshing = false;
@@ -337,12 +397,16 @@ async function refresh() {
   if (refreshing) { again = true; return; }
   refreshing = true;
   try {
-    if (state.route.name === 'study') await renderStudy(state.route.id); else await renderStudies();
+    if (state.route.name === 'study') await renderStudy(state.route.id);
+    else if (state.route.name === 'run') await renderRun(state.route.id);
+    else await renderStudies();
   } catch (e) {
     console.error(e);
   } finally {
     refreshing = false;
-    if (again) { again = false; scheduleRefresh(); }
+    // A refresh asked for meanwhile (a new route, events) runs now: the events were debounced
+    // already, and a new page should not wait.
+    if (again) { again = false; refresh(); }
   }
 }
 

@@ -1,10 +1,14 @@
 // End-to-end test of the dashboard in headless Chromium (Debian's /usr/bin/chromium, driven by
 // playwright-core from web/node_modules): starts `twinmix serve` on a free loopback port with a
 // fresh database, loads the dashboard, submits a tiny kneading study through its form, and
-// checks that the run's progress bar moves and that its <M>(t) curves appear in both charts; then
-// submits a two-resolution ladder and checks that its page shows the convergence table and chart.
+// checks that the run's progress bar moves and that its <M>(t) curves appear in both charts; opens
+// the run's page and checks its cross-section picture; submits a two-resolution ladder and checks
+// that its page shows the convergence table and chart; then submits a study of 10 000 runs,
+// cancels it, and checks that its page opens in under a second on its first page of runs, pages
+// on, and that it shows as cancelled with its real progress (issue 22).
 //
 // usage: node tests/e2e/dashboard.mjs TWINMIX_BINARY SOURCE_DIR
+// With TWINMIX_SCREENSHOTS=DIR it saves the pages it checks there (docs/api.md shows them).
 // Exits 77 (CTest: skipped) when chromium or playwright-core is missing, saying which.
 import { spawn } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync } from 'node:fs';
@@ -36,7 +40,7 @@ const study = {
   name: 'e2e-kneading',
   description: 'a coarse kneading block for the end-to-end test',
   base: { geometry: { element: 'kneading' }, resolution: { dp_mm: 4.0 },
-          time: { end_s: 1.0, output_every_s: 0.1 },
+          time: { end_s: 3.0, output_every_s: 0.1 },
           // dp 4 mm leaves the 1.5 mm clearances unresolved: the study tiers' bounds at such
           // resolutions (studies/*.json, docs/trends.md), so that the run computes to the end.
           stability: { max_density_deviation: 0.5, max_wall_penetration_dp: 100 } },
@@ -45,6 +49,15 @@ const study = {
 // A resolution ladder of the same block: its page draws the service's convergence table.
 const ladder = { ...study, name: 'e2e-ladder', description: 'two resolutions for the convergence chart',
   base: { ...study.base, time: { end_s: 0.3, output_every_s: 0.1 } }, axes: { 'resolution.dp_mm': [4.0, 5.0] } };
+
+// 10 000 channel runs (cheap to expand and estimate), cancelled before they run.
+const huge = { name: 'e2e-huge', description: '10 000 points for the paging check',
+  base: { geometry: { element: 'channel' }, resolution: { dp_mm: 0.5 }, time: { end_s: 0.01 } },
+  axes: { 'fluid.viscosity_pa_s': Array.from({ length: 10000 }, (_, i) => 0.001 + i * 1e-6) } };
+const SCREENSHOTS = process.env.TWINMIX_SCREENSHOTS || '';
+async function screenshot(page, name) {
+  if (SCREENSHOTS) await page.screenshot({ path: path.join(SCREENSHOTS, name) });  // the viewport
+}
 
 const work = mkdtempSync(path.join(tmpdir(), 'twinmix-e2e-'));
 const server = spawn(twinmix, ['serve', '--db', path.join(work, 'e2e.db'), '--port', '0', '--workers', '1',
@@ -86,6 +99,7 @@ try {
            '--disable-background-networking', '--disable-component-update', '--disable-sync'],
   });
   const page = await browser.newPage();
+  await page.setViewportSize({ width: 1200, height: 900 });
   const pageErrors = [];
   page.on('pageerror', (e) => pageErrors.push(String(e)));
   page.on('requestfailed', (r) => { if (!r.url().includes('/api/events')) pageErrors.push(`request failed: ${r.url()}`); });
@@ -125,6 +139,20 @@ try {
   }), null, { timeout: 15000 });
   const legend = await page.textContent('#chart-one');
   if (!legend.includes('stagger_deg=60')) throw new Error(`the legend does not name the parameter: ${legend}`);
+  await screenshot(page, 'dashboard-study.png');
+  // The run's page: its cross-section picture (the SVG of `twinmix geometry --svg`), its scene
+  // and its error indicators.
+  await page.click('#runs a[href^="#/run/"]');
+  await page.waitForFunction(() => {
+    const img = document.getElementById('run-section');
+    return img && img.complete && img.naturalWidth > 0 && document.querySelectorAll('#run-scene tr').length > 0 &&
+      document.querySelector('#run-indicators table');
+  }, null, { timeout: 10000 });
+  const sceneTable = await page.textContent('#run-scene');
+  if (!sceneTable.includes('kneading')) throw new Error(`the run page does not show its element: ${sceneTable}`);
+  const svg = await page.evaluate(async () => (await fetch(document.getElementById('run-section').src)).text());
+  if (!svg.includes('<svg') || !svg.includes('kneading')) throw new Error(`the cross-section is not the kneading block's: ${svg.slice(0, 200)}`);
+  await screenshot(page, 'dashboard-run.png');
   // A resolution ladder: its page shows the convergence table and chart once both runs end.
   await page.goto(url);
   await page.waitForSelector('#spec');
@@ -139,6 +167,55 @@ try {
   }, null, { timeout: 60000 });
   const convergence = await page.textContent('#convergence-table');
   if (!convergence.includes('completed')) throw new Error(`the convergence table shows no completed run: ${convergence}`);
+  // 10 000 runs, cancelled at once: the study page opens on its first 200 runs in under a
+  // second, pages on, and the study shows as cancelled with its real progress, not a full bar.
+  const hugeId = await page.evaluate(async (spec) => {
+    const post = await fetch('/api/studies?allow_large=true', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+      body: JSON.stringify({ study: spec }) });
+    const body = await post.json();
+    if (post.status !== 201) throw new Error(`submitting 10 000 runs: ${post.status} ${JSON.stringify(body).slice(0, 300)}`);
+    const cancel = await fetch(`/api/studies/${body.study_id}/cancel`, { method: 'POST' });
+    if (cancel.status !== 200) throw new Error(`cancel: ${cancel.status}`);
+    return body.study_id;
+  }, huge);
+  await page.goto(`${url}#/`);
+  await page.waitForFunction((id) => {
+    const row = document.querySelector(`tr[data-study="${id}"]`);
+    return row && row.querySelector('.state').textContent === 'cancelled';
+  }, hugeId, { timeout: 15000 });
+  const listed = await page.evaluate(async (id) => {
+    const row = document.querySelector(`tr[data-study="${id}"]`);
+    const api = await (await fetch(`/api/studies/${id}`)).json();
+    return { first: document.querySelector('#studies tr').dataset.study, progress: Number(row.querySelector('.bar').dataset.progress),
+             api: api.progress, completed: api.counts.completed, total: api.counts.total };
+  }, hugeId);
+  if (listed.first !== hugeId) throw new Error('the latest study is not listed first');
+  // Its real progress: the runs that finished before the cancel (a few channel runs of 0.01 s
+  // may), not the full bar a cancelled study used to show.
+  console.log(`cancelled study: ${listed.completed} of ${listed.total} runs completed, bar at ${listed.progress}`);
+  if (!(listed.progress < 0.5) || Math.abs(listed.progress - listed.api) > 1e-4)
+    throw new Error(`the cancelled study's bar shows ${listed.progress}, its progress is ${listed.api}`);
+  await screenshot(page, 'dashboard-studies.png');
+  const openMs = await page.evaluate(async (id) => {
+    const start = performance.now();
+    location.hash = `#/study/${id}`;
+    for (;;) {
+      const rows = document.querySelectorAll('#runs tr').length;
+      if (rows === 200) return performance.now() - start;
+      if (performance.now() - start > 10000) throw new Error(`after 10 s the page shows ${rows} runs`);
+      await new Promise((resolve) => setTimeout(resolve, 5));
+    }
+  }, hugeId);
+  console.log(`a 10 000-run study opened on its first 200 runs in ${openMs.toFixed(0)} ms`);
+  if (openMs > 1000) throw new Error(`the 10 000-run study took ${openMs.toFixed(0)} ms to open (limit 1000 ms)`);
+  const pagerText = await page.textContent('#runs-pager');
+  if (!pagerText.includes('1-200 of 10000')) throw new Error(`the pager reads ${pagerText}`);
+  await page.click('#runs-pager button:has-text("next")');
+  await page.waitForFunction(() => document.getElementById('runs-pager').textContent.includes('201-400 of 10000') &&
+    document.querySelector('#runs tr td.num').textContent === '200', null, { timeout: 10000 });
+  const studyState = await page.evaluate(() => document.querySelector('.state').textContent);
+  if (studyState !== 'cancelled') throw new Error(`the study page shows ${studyState}`);
+  await screenshot(page, 'dashboard-paging.png');
   if (pageErrors.length) throw new Error(`errors in the page: ${pageErrors.join('; ')}`);
   console.log(`PASSED in ${((Date.now() - started) / 1000).toFixed(1)} s (browser start to curves)`);
 } catch (e) {

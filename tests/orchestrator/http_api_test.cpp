@@ -211,6 +211,29 @@ TEST(HttpApi, CurvesInAnUnknownFormatAre400) {
   expect_json_error(c.Get(("/api/runs/" + run_id + "/curves?format=xml").c_str()), 400, "format");
 }
 
+// A run's cross-section: the SVG of its extruder (run::cross_section_svg), 404 for a channel.
+TEST(HttpApi, ARunsCrossSectionIsItsExtrudersSvgAndAChannelHasNone) {
+  ServiceFixture f;
+  auto c = f.client();
+  json kneading = testing::channel_grid_study("section");
+  kneading["base"] = {{"geometry", {{"element", "kneading"}}}, {"resolution", {{"dp_mm", 4.0}}}};
+  kneading["axes"] = {{"geometry.stagger_deg", {30}}};
+  const auto made = c.Post("/api/studies", json{{"study", kneading}}.dump(), kJson);
+  ASSERT_EQ(made->status, 201) << made->body;
+  const std::string run_id = body_json(made)["runs"][0]["run_id"];
+  const auto svg = c.Get(("/api/runs/" + run_id + "/section.svg").c_str());
+  ASSERT_TRUE(svg);
+  EXPECT_EQ(svg->status, 200);
+  EXPECT_EQ(svg->get_header_value("Content-Type"), "image/svg+xml");
+  EXPECT_EQ(svg->body.rfind("<svg", 0), 0u) << svg->body.substr(0, 80);
+  EXPECT_NE(svg->body.find("kneading"), std::string::npos);
+  const auto channel = c.Post("/api/studies", study_body().dump(), kJson);
+  const std::string channel_run = body_json(channel)["runs"][0]["run_id"];
+  expect_json_error(c.Get(("/api/runs/" + channel_run + "/section.svg").c_str()), 404,
+                    "no extruder cross-section");
+  expect_json_error(c.Get(("/api/runs/" + std::string(64, 'c') + "/section.svg").c_str()), 404, "no run");
+}
+
 // The children sleep 20 s, so two are running and four queued whenever the cancel comes. (The
 // variable was once unset right after the fixture was built, before any launch: the children then
 // ran in milliseconds and the counts depended on when the poll below saw two running.)
