@@ -137,9 +137,10 @@ std::size_t resident_bytes() {
   return resident * std::size_t(::sysconf(_SC_PAGESIZE));
 }
 
+// The resident memory grows by less than the body limit while four times the limit is sent.
 TEST(HttpSecurity, AChunkedBodyIsRefusedBeforeItIsRead) {
   HttpOptions options;
-  options.max_body_bytes = 4096;
+  options.max_body_bytes = std::size_t(16) << 20;
   ServiceFixture f(options);
   const std::size_t before = resident_bytes();
   RawConnection raw(f.service->port());
@@ -155,7 +156,7 @@ TEST(HttpSecurity, AChunkedBodyIsRefusedBeforeItIsRead) {
   for (int i = 0; i < 64 && raw.send_all(chunk); ++i) {
   }
   const std::size_t growth = resident_bytes() > before ? resident_bytes() - before : 0;
-  EXPECT_LT(growth, std::size_t(16) << 20) << "the server kept part of the body";
+  EXPECT_LT(growth, options.max_body_bytes) << "the server kept part of the body";
   EXPECT_EQ(f.client().Get("/api/health")->status, 200);
 }
 
