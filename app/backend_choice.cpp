@@ -6,8 +6,8 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "orchestrator/local_backend.h"
-#include "orchestrator/slurm_backend.h"
+#include "orchestrator/run/local_backend.h"
+#include "orchestrator/slurm/slurm_backend.h"
 
 namespace twinmix::app {
 namespace {

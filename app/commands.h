@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "orchestrator/admission.h"
+#include "orchestrator/study/admission.h"
 
 namespace twinmix::orchestrator {
 class Backend;
@@ -47,7 +47,7 @@ struct BackendChoice {
 BackendChoice make_backend(const Args& args, int threads);
 
 // --max-run-memory-mb MB (default: half the machine's memory), --max-study-runs N (default
-// 1000) and --allow-large-study: what a submitted study may ask (orchestrator/admission.h).
+// 1000) and --allow-large-study: what a submitted study may ask (orchestrator/study/admission.h).
 orchestrator::AdmissionLimits admission_flags(const Args& args);
 
 }  // namespace twinmix::app

@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "orchestrator/store.h"
-#include "orchestrator/study_export.h"
+#include "orchestrator/store/store.h"
+#include "orchestrator/store/study_export.h"
 
 namespace twinmix::app {
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "app/commands.h"
-#include "orchestrator/provenance.h"
-#include "orchestrator/run_identity.h"
+#include "orchestrator/run/provenance.h"
+#include "orchestrator/study/run_identity.h"
 
 namespace {
 

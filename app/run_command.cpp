@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "solver/io/checkpoint.h"
+#include "solver/run/defaults.h"
 #include "solver/run/run.h"
 
 namespace twinmix::app {
@@ -66,7 +67,7 @@ int run_command(const Args& args) {
   run::Options options;
   options.out_dir = out_dir;
   options.checkpoint_every_s =
-      number_flag(args, "--checkpoint-every-s", io::kDefaultCheckpointEveryS, 0, 1e9);
+      number_flag(args, "--checkpoint-every-s", run::kDefaultCheckpointEveryS, 0, 1e9);
   options.packing_cache_dir = flag_value(args, "--packing-cache", "");
   options.command = "twinmix run";
   for (const auto& a : args) options.command += " " + a;

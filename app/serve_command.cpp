@@ -10,12 +10,12 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "orchestrator/http_service.h"
-#include "orchestrator/http_static.h"
-#include "orchestrator/http_trends.h"
-#include "orchestrator/local_backend.h"
-#include "orchestrator/scheduler.h"
-#include "orchestrator/store.h"
+#include "orchestrator/http/http_service.h"
+#include "orchestrator/http/http_static.h"
+#include "orchestrator/http/http_trends.h"
+#include "orchestrator/run/local_backend.h"
+#include "orchestrator/run/scheduler.h"
+#include "orchestrator/store/store.h"
 
 namespace twinmix::app {
 namespace {
@@ -105,7 +105,7 @@ int serve_command(const Args& args) {
   options.max_attempts = int_flag(args, "--max-attempts", kDefaultMaxAttempts, 1, 100);
   options.runs_root = flag_value(args, "--runs-dir", "");
   options.checkpoint_every_s =
-      number_flag(args, "--checkpoint-every-s", io::kDefaultCheckpointEveryS, 0, 1e9);
+      number_flag(args, "--checkpoint-every-s", run::kDefaultCheckpointEveryS, 0, 1e9);
   orc::Scheduler scheduler(store, std::move(backend.backend), options);
   orc::HttpService service(store, scheduler, http);
   scheduler.set_listener([&service](const orc::SchedulerEvent& e) {

@@ -12,12 +12,12 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "orchestrator/canonical_json.h"
-#include "orchestrator/run_identity.h"
-#include "orchestrator/scheduler.h"
-#include "orchestrator/store.h"
-#include "orchestrator/study.h"
-#include "orchestrator/study_report.h"
+#include "orchestrator/report/study_report.h"
+#include "orchestrator/run/scheduler.h"
+#include "orchestrator/store/store.h"
+#include "orchestrator/study/canonical_json.h"
+#include "orchestrator/study/run_identity.h"
+#include "orchestrator/study/study.h"
 
 namespace twinmix::app {
 namespace {
@@ -162,7 +162,7 @@ int run_study(const orc::ExpandedStudy& study, const std::string& db, const Args
   options.max_attempts = max_attempts;
   options.runs_root = flag_value(args, "--runs-dir", "");
   options.checkpoint_every_s =
-      number_flag(args, "--checkpoint-every-s", io::kDefaultCheckpointEveryS, 0, 1e9);
+      number_flag(args, "--checkpoint-every-s", run::kDefaultCheckpointEveryS, 0, 1e9);
   orc::Scheduler scheduler(store, std::move(backend.backend), options);
   scheduler.set_listener([](const orc::SchedulerEvent& e) {
     if (e.kind == orc::SchedulerEvent::Kind::Error)

@@ -1,12 +1,12 @@
 // twinmix trends: the paper's published trends checked claim by claim on a store's results
-// (orchestrator/trends.h, docs/trends.md).
+// (orchestrator/trends/trends.h, docs/trends.md).
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "app/commands.h"
-#include "orchestrator/store.h"
-#include "orchestrator/trends.h"
+#include "orchestrator/store/store.h"
+#include "orchestrator/trends/trends.h"
 
 namespace twinmix::app {
 

@@ -33,11 +33,11 @@
 #include <thread>
 #include <vector>
 
-#include "orchestrator/http_service.h"
-#include "orchestrator/local_backend.h"
-#include "orchestrator/scheduler.h"
-#include "orchestrator/store.h"
-#include "orchestrator/study.h"
+#include "orchestrator/http/http_service.h"
+#include "orchestrator/run/local_backend.h"
+#include "orchestrator/run/scheduler.h"
+#include "orchestrator/store/store.h"
+#include "orchestrator/study/study.h"
 
 namespace {
 

@@ -273,7 +273,7 @@ function drawCurves(elementId, title, entries, key, label) {
     axes: [{ label: 't (s)' }, { label: '<M>' }] }, data, el);
 }
 
-// The service's convergence table (orchestrator/trends.h): one point per coarser resolution.
+// The service's convergence table (orchestrator/trends/trends.h): one point per coarser resolution.
 function drawConvergence(convergence) {
   const section = document.getElementById('convergence-section');
   const rows = (convergence && convergence.rows) || [];

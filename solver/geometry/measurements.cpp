@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "solver/geometry/golden_section.h"
+
 namespace twinmix::geometry {
 namespace {
 
@@ -24,19 +26,9 @@ double minimum_over_chain(const std::vector<Arc>& chain,
       if (v < best_arc) best_arc = v, best_i = i;
     }
     // Golden-section search in the bracket of the best sample.
-    double lo = std::max(0, best_i - 1) / double(kSamplesPerArc);
-    double hi = std::min(kSamplesPerArc, best_i + 1) / double(kSamplesPerArc);
-    const double ratio = (std::sqrt(5.0) - 1) / 2;
-    double u1 = hi - ratio * (hi - lo), u2 = lo + ratio * (hi - lo);
-    double g1 = g(u1), g2 = g(u2);
-    for (int k = 0; k < kGoldenSteps; ++k) {
-      if (g1 < g2) {
-        hi = u2, u2 = u1, g2 = g1, u1 = hi - ratio * (hi - lo), g1 = g(u1);
-      } else {
-        lo = u1, u1 = u2, g1 = g2, u2 = lo + ratio * (hi - lo), g2 = g(u2);
-      }
-    }
-    best = std::min({best, best_arc, g1, g2});
+    const double lo = std::max(0, best_i - 1) / double(kSamplesPerArc);
+    const double hi = std::min(kSamplesPerArc, best_i + 1) / double(kSamplesPerArc);
+    best = std::min({best, best_arc, golden_section_minimum(g, lo, hi, kGoldenSteps)});
   }
   return best;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/geometry/golden_section.h"
+
 namespace twinmix::geometry {
 
 double sweep_segment_distance(const BooyProfile& profile, const Vec2& q, double z_m,
@@ -23,24 +25,14 @@ double sweep_segment_distance(const BooyProfile& profile, const Vec2& q, double 
       kSweepMinSamples,
       static_cast<int>(std::ceil(std::abs(seg.twist_rad_m) * width / kSweepSampleTurn_rad)));
   const double h = width / n;
-  const double ratio = (std::sqrt(5.0) - 1) / 2;
   // Between samples f can dip at most lipschitz h / 2 below them: D moves at most |q| per radian.
   const double lipschitz = std::hypot(1.0, seg.twist_rad_m * q.norm());
   double best = best_m;
   // Refines the sampled local minimum at sample i within its two neighbouring intervals.
   const auto refine = [&](int i, double f_i) {
     if (f_i - lipschitz * h >= best) return;
-    double lo = seg.a_m + std::max(0, i - 1) * h, hi = seg.a_m + std::min(n, i + 1) * h;
-    double u1 = hi - ratio * (hi - lo), u2 = lo + ratio * (hi - lo);
-    double f1 = f(u1), f2 = f(u2);
-    for (int k = 0; k < kSweepGoldenSteps; ++k) {
-      if (f1 < f2) {
-        hi = u2, u2 = u1, f2 = f1, u1 = hi - ratio * (hi - lo), f1 = f(u1);
-      } else {
-        lo = u1, u1 = u2, f1 = f2, u2 = lo + ratio * (hi - lo), f2 = f(u2);
-      }
-    }
-    best = std::min({best, f1, f2});
+    const double lo = seg.a_m + std::max(0, i - 1) * h, hi = seg.a_m + std::min(n, i + 1) * h;
+    best = std::min(best, golden_section_minimum(f, lo, hi, kSweepGoldenSteps));
   };
   double previous = f(seg.a_m), current = f(seg.a_m + h);
   best = std::min({best, previous, current});

@@ -10,11 +10,6 @@
 
 namespace twinmix::io {
 
-// Wall seconds between checkpoints unless told otherwise (twinmix run, study and serve): a killed
-// paper-resolution run (hours) loses at most this much, at the cost of writing its state (about
-// 180 MB at dp = 0.75 mm) once per interval.
-constexpr double kDefaultCheckpointEveryS = 600;
-
 // The checkpoint of a run, in its output directory; removed when the run ends completed or
 // unstable, kept when it fails (a retry resumes from it).
 constexpr const char* kCheckpointFile = "checkpoint.h5";

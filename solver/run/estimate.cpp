@@ -6,6 +6,7 @@
 #include "solver/geometry/extruder_geometry.h"
 #include "solver/geometry/extruder_particles.h"
 #include "solver/geometry/wall_layers.h"
+#include "solver/run/run.h"
 #include "solver/sph/constants.h"
 #include "solver/sph/stages.h"
 #include "solver/validation/flow_geometry.h"
@@ -86,6 +87,20 @@ RunEstimate estimate(const scene::Scene& scene) {
   e.memory_bytes = kRunBaseBytes + kRunBytesPerParticle * e.particles();
   const sph::Constants k = sph::derive_constants(scene, flow);
   e.time_step_s = sph::courant_time_step_s(k, k.rho0_kg_m3);
+  e.steps = e.time_step_s > 0 ? std::ceil(scene.time.end_s / e.time_step_s) : 0;
+  return e;
+}
+
+RunEstimate estimate_built(const scene::Scene& scene) {
+  geometry::StartOptions unrelaxed;
+  unrelaxed.relax = false;
+  sph::Setup setup = build_setup(scene, unrelaxed);
+  setup.particles.finalise();  // the per-kind arrays the time step reads (as Simulation does)
+  RunEstimate e;
+  e.fluid_particles = double(setup.particles.n_fluid);
+  e.wall_particles = double(setup.particles.n_wall());
+  e.memory_bytes = kRunBaseBytes + kRunBytesPerParticle * e.particles();
+  e.time_step_s = sph::stable_time_step(setup.particles, sph::derive_constants(scene, setup));
   e.steps = e.time_step_s > 0 ? std::ceil(scene.time.end_s / e.time_step_s) : 0;
   return e;
 }

@@ -25,4 +25,10 @@ struct RunEstimate {
 // Throws std::invalid_argument for a geometry no extruder can have (as the set-up would).
 RunEstimate estimate(const scene::Scene& scene);
 
+// The same figures from the set-up itself, built unrelaxed (the packed start has the same count
+// and time step): exact counts and the stable step at t = 0 (sph::stable_time_step), for
+// `twinmix study --dry-run` and SLURM's resources. Seconds at the paper's resolution. Throws
+// what the set-up throws.
+RunEstimate estimate_built(const scene::Scene& scene);
+
 }  // namespace twinmix::run

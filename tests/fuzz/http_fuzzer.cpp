@@ -14,11 +14,11 @@
 #include <memory>
 #include <string>
 
-#include "orchestrator/http_service.h"
-#include "orchestrator/local_backend.h"
-#include "orchestrator/scheduler.h"
-#include "orchestrator/store.h"
-#include "orchestrator/http_trends.h"
+#include "orchestrator/http/http_service.h"
+#include "orchestrator/http/http_trends.h"
+#include "orchestrator/run/local_backend.h"
+#include "orchestrator/run/scheduler.h"
+#include "orchestrator/store/store.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "orchestrator/study.h"
+#include "orchestrator/study/study.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
-// Admission control (orchestrator/admission.h): the estimate of a run before anything is built,
+// Admission control (orchestrator/study/admission.h): the estimate of a run before anything is built,
 // against the particles the set-up builds; an impossible study refused with its estimate, nothing
 // stored; a large study needs allow_large.
-#include "orchestrator/admission.h"
+#include "orchestrator/study/admission.h"
 
 #include <gtest/gtest.h>
 

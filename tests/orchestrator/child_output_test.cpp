@@ -2,8 +2,8 @@
 // output is an error value, never an exception.
 #include <gtest/gtest.h>
 
-#include "orchestrator/progress_line.h"
-#include "orchestrator/result_file.h"
+#include "orchestrator/run/progress_line.h"
+#include "orchestrator/store/result_file.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {

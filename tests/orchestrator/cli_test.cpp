@@ -6,10 +6,10 @@
 #include <cstring>
 #include <set>
 
-#include "orchestrator/run_directory.h"
-#include "orchestrator/sha256.h"
-#include "orchestrator/store.h"
-#include "orchestrator/study.h"
+#include "orchestrator/run/run_directory.h"
+#include "orchestrator/store/store.h"
+#include "orchestrator/study/sha256.h"
+#include "orchestrator/study/study.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {

@@ -3,7 +3,7 @@
 // health, and every error case (400 with the validation errors, 404 JSON for unknown ids).
 #include <gtest/gtest.h>
 
-#include "orchestrator/http_trends.h"
+#include "orchestrator/http/http_trends.h"
 #include "tests/orchestrator/http_support.h"
 
 namespace twinmix::orchestrator {

@@ -14,8 +14,8 @@
 #include <thread>
 #include <vector>
 
-#include "orchestrator/http_security.h"
-#include "orchestrator/http_static.h"
+#include "orchestrator/http/http_security.h"
+#include "orchestrator/http/http_static.h"
 #include "tests/orchestrator/http_support.h"
 
 namespace twinmix::orchestrator {

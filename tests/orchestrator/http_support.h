@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "orchestrator/http_service.h"
-#include "orchestrator/local_backend.h"
-#include "orchestrator/scheduler.h"
-#include "orchestrator/store.h"
+#include "orchestrator/http/http_service.h"
+#include "orchestrator/run/local_backend.h"
+#include "orchestrator/run/scheduler.h"
+#include "orchestrator/store/store.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator::testing {

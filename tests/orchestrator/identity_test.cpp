@@ -1,9 +1,12 @@
 // Canonical JSON and run ids: one form per value, a hash that changes only when the run does.
 #include <gtest/gtest.h>
 
-#include "orchestrator/canonical_json.h"
-#include "orchestrator/run_identity.h"
-#include "orchestrator/sha256.h"
+#include <fstream>
+
+#include "orchestrator/study/canonical_json.h"
+#include "orchestrator/study/run_identity.h"
+#include "orchestrator/study/sha256.h"
+#include "orchestrator/study/study.h"
 #include "solver/scene/scene.h"
 
 namespace twinmix::orchestrator {
@@ -58,6 +61,27 @@ TEST(RunId, ChangesWithAnyValueAndWithTheModelVersion) {
   EXPECT_NE(run_id(base, "model-a"), run_id(base, "model-b"));
   EXPECT_EQ(run_id(base), sha256_hex(canonical_json(identity_document(base))));
   EXPECT_EQ(identity_document(base)["model_version"], TWINMIX_MODEL_VERSION);
+}
+
+// Ids of shipped studies as the build before issue 23's restructuring gave them (`twinmix study
+// FILE --dry-run` of commit 344fe97): a refactoring that changes no run changes none of them.
+TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
+  struct Known {
+    const char* file;
+    const char* tier;
+    const char* study_id;
+    std::vector<const char*> run_id_prefixes;
+  };
+  for (const Known& k : {Known{"studies/fig09.json", "smoke", "0e8b7d688f818f32", {"49833974bdde09f6", "984802bd6e04ee40"}},
+                         Known{"studies/fig15.json", "", "46a4c17eccf66f46", {"b9f37b1506acf52f", "8a78f29e834fa680"}},
+                         Known{"studies/demo.json", "", "d1ad53b5321ece9e", {"82bfdf409522d4ca", "dbebfed2a81b73f2"}}}) {
+    std::ifstream in(std::string(TWINMIX_SOURCE_DIR) + "/" + k.file);
+    const ExpandedStudy study = expand_study(json::parse(in), k.tier);
+    ASSERT_TRUE(study.ok()) << k.file << ": " << format_study_errors(study.errors);
+    EXPECT_EQ(study.study_id, k.study_id) << k.file;
+    for (std::size_t i = 0; i < k.run_id_prefixes.size(); ++i)
+      EXPECT_EQ(study.points.at(i).run_id.substr(0, 16), k.run_id_prefixes[i]) << k.file << " point " << i;
+  }
 }
 
 }  // namespace

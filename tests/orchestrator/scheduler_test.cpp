@@ -1,7 +1,7 @@
 // The scheduler with local workers, against a fake `twinmix run` (tests/orchestrator/support.h):
 // runs execute once, a killed child is retried while the others carry on, unstable results are
 // kept, cancellation and restarts lose nothing.
-#include "orchestrator/scheduler.h"
+#include "orchestrator/run/scheduler.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -10,9 +10,9 @@
 #include <csignal>
 #include <cstring>
 
-#include "orchestrator/local_backend.h"
-#include "orchestrator/run_directory.h"
-#include "orchestrator/sqlite.h"
+#include "orchestrator/run/local_backend.h"
+#include "orchestrator/run/run_directory.h"
+#include "orchestrator/store/sqlite.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {

@@ -2,14 +2,14 @@
 // the fake `twinmix run` of support.h: the throttle of a job array holds, a task killed by
 // scancel is recorded as cancelled by SLURM and retried (or failed when no attempt is left) while
 // the study completes, and cancelling a study cancels its jobs.
-#include "orchestrator/slurm_backend.h"
+#include "orchestrator/slurm/slurm_backend.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <sstream>
 
-#include "orchestrator/scheduler.h"
+#include "orchestrator/run/scheduler.h"
 #include "tests/orchestrator/slurm_cluster.h"
 
 namespace twinmix::orchestrator {

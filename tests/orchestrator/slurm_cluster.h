@@ -13,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "orchestrator/slurm_process.h"
+#include "orchestrator/slurm/slurm_process.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator::testing {

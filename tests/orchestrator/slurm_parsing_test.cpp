@@ -5,11 +5,11 @@
 
 #include <algorithm>
 
-#include "orchestrator/slurm_batch.h"
-#include "orchestrator/slurm_queue.h"
-#include "orchestrator/slurm_resources.h"
-#include "orchestrator/slurm_task_log.h"
-#include "orchestrator/slurm_task_state.h"
+#include "orchestrator/slurm/slurm_batch.h"
+#include "orchestrator/slurm/slurm_queue.h"
+#include "orchestrator/slurm/slurm_resources.h"
+#include "orchestrator/slurm/slurm_task_log.h"
+#include "orchestrator/slurm/slurm_task_state.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {

@@ -7,7 +7,7 @@
 
 #include <cstring>
 
-#include "orchestrator/store.h"
+#include "orchestrator/store/store.h"
 #include "tests/orchestrator/slurm_cluster.h"
 
 namespace twinmix::orchestrator {

@@ -1,13 +1,13 @@
 // The SQLite store: schema and migrations, submission semantics, the failure policy,
 // cancellation, exact curves and the views of docs/database.md.
-#include "orchestrator/store.h"
+#include "orchestrator/store/store.h"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 
-#include "orchestrator/schema.h"
-#include "orchestrator/study.h"
+#include "orchestrator/store/schema.h"
+#include "orchestrator/study/study.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {

@@ -1,6 +1,6 @@
 // Study files: designs, ranges and tiers expand into validated scenes; a bad study is refused
 // whole with every error located in the study file and in the scene.
-#include "orchestrator/study.h"
+#include "orchestrator/study/study.h"
 
 #include <gtest/gtest.h>
 

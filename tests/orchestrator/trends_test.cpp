@@ -1,6 +1,6 @@
-// The shipped study files (studies/*.json) and the trend checker (orchestrator/trends.h) on a
+// The shipped study files (studies/*.json) and the trend checker (orchestrator/trends/trends.h) on a
 // synthetic store whose curves and diagnostics are made by hand, so that each verdict is known.
-#include "orchestrator/trends.h"
+#include "orchestrator/trends/trends.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <functional>
 #include <iterator>
 
-#include "orchestrator/store.h"
-#include "orchestrator/study.h"
-#include "orchestrator/trends_data.h"
+#include "orchestrator/store/store.h"
+#include "orchestrator/study/study.h"
+#include "orchestrator/trends/trends_data.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {
@@ -166,11 +166,11 @@ const json& row(const json& report, const std::string& id) {
   throw std::runtime_error("no claim " + id);
 }
 
-std::string verdict(const json& report, const std::string& id) {
-  return row(report, id)["verdict"].get<std::string>();
+Verdict verdict(const json& report, const std::string& id) {
+  return row(report, id)["verdict"].get<Verdict>();
 }
 
-void expect_verdicts(const json& report, const std::vector<std::string>& ids, const char* expected) {
+void expect_verdicts(const json& report, const std::vector<std::string>& ids, Verdict expected) {
   for (const auto& id : ids) {
     EXPECT_EQ(verdict(report, id), expected) << id << ": " << row(report, id).dump();
   }
@@ -232,11 +232,11 @@ TEST(Trends, PaperLikeFig09HoldsAndTheOppositeFails) {
     Store store(dir / "good.db");
     fig09(store, true);
     const json report = evaluate_trends(store, "smoke");
-    expect_verdicts(report, kFig09Claims, kVerdictHolds);
+    expect_verdicts(report, kFig09Claims, Verdict::Holds);
     EXPECT_NEAR(row(report, "kneading_speed_3x_screw")["measured"]["ratio"].get<double>(), 3.0, 1e-12);
     EXPECT_NEAR(row(report, "kneading_axial_dominant")["measured"]["rate_two_1_s"].get<double>(),
                 0.12, 1e-3);
-    EXPECT_EQ(verdict(report, "pitch_increases_mixing"), kVerdictNotRun);
+    EXPECT_EQ(verdict(report, "pitch_increases_mixing"), Verdict::NotRun);
     EXPECT_EQ(report["counts"]["not run"].get<int>() + report["counts"]["holds"].get<int>() +
                   report["counts"]["fails"].get<int>() + report["counts"]["inconclusive"].get<int>(),
               int(report["claims"].size()));
@@ -244,7 +244,7 @@ TEST(Trends, PaperLikeFig09HoldsAndTheOppositeFails) {
   }
   Store store(dir / "bad.db");
   fig09(store, false);
-  expect_verdicts(evaluate_trends(store, "smoke"), kFig09Claims, kVerdictFails);
+  expect_verdicts(evaluate_trends(store, "smoke"), kFig09Claims, Verdict::Fails);
 }
 
 TEST(Trends, LevelsOfMAreDecidedOnlyAtThePapersMixingLength) {
@@ -253,10 +253,10 @@ TEST(Trends, LevelsOfMAreDecidedOnlyAtThePapersMixingLength) {
   fig09(store, true, 60, 9.0);
   const json report = evaluate_trends(store, "smoke");
   for (const std::string id : {"screws_below_0.11", "kneading_reach_0.9"}) {
-    EXPECT_EQ(verdict(report, id), kVerdictInconclusive) << row(report, id).dump();
+    EXPECT_EQ(verdict(report, id), Verdict::Inconclusive) << row(report, id).dump();
     EXPECT_NE(row(report, id)["note"].get<std::string>().find("L = 9 mm"), std::string::npos);
   }
-  EXPECT_EQ(verdict(report, "kneading_axial_dominant"), kVerdictHolds);  // a rate: L-free
+  EXPECT_EQ(verdict(report, "kneading_axial_dominant"), Verdict::Holds);  // a rate: L-free
 }
 
 TEST(Trends, ClaimsBelowTheirMinimumWindowAreInconclusiveWhicheverWayTheyPoint) {
@@ -269,7 +269,7 @@ TEST(Trends, ClaimsBelowTheirMinimumWindowAreInconclusiveWhicheverWayTheyPoint) 
                                  "kneading_speed_3x_screw", "screws_convey_plus_z",
                                  "screws_linear_after_10s"}) {
       const json& r = row(report, id);
-      EXPECT_EQ(r["verdict"], kVerdictInconclusive) << r.dump();
+      EXPECT_EQ(r["verdict"], Verdict::Inconclusive) << r.dump();
       EXPECT_NE(r["note"].get<std::string>().find("minimum window"), std::string::npos) << r.dump();
       EXPECT_FALSE(r["summary"].get<std::string>().empty()) << "the numbers are still shown";
       EXPECT_DOUBLE_EQ(r["shortest_run_s"].get<double>(), 6);
@@ -278,8 +278,8 @@ TEST(Trends, ClaimsBelowTheirMinimumWindowAreInconclusiveWhicheverWayTheyPoint) 
   Store ten(dir / "ten.db");
   fig09(ten, true, 10);
   const json report = evaluate_trends(ten, "smoke");
-  EXPECT_EQ(verdict(report, "kneading_axial_dominant"), kVerdictHolds);  // W = 10 s
-  EXPECT_EQ(verdict(report, "screws_linear_after_10s"), kVerdictInconclusive);  // W = 20 s
+  EXPECT_EQ(verdict(report, "kneading_axial_dominant"), Verdict::Holds);  // W = 10 s
+  EXPECT_EQ(verdict(report, "screws_linear_after_10s"), Verdict::Inconclusive);  // W = 20 s
 }
 
 TEST(Trends, FtleIsReadAsThePapersEquation11) {
@@ -290,7 +290,7 @@ TEST(Trends, FtleIsReadAsThePapersEquation11) {
     return result(0.3, 0.5, 60,
                   {{"sections", {{{"z_mm", 37.5}, {"ftle_max_1_s", 0.1}, {"peak_in_plane_speed_mm_s", 1.0}}}}});
   });
-  EXPECT_EQ(verdict(evaluate_trends(store, "smoke"), "ftle_screw_vs_kneading"), kVerdictNotRun);
+  EXPECT_EQ(verdict(evaluate_trends(store, "smoke"), "ftle_screw_vs_kneading"), Verdict::NotRun);
 }
 
 // fig10: rates rise with the lead (V2 dips by 2 %, within the 5 % slack), and the axial rate's
@@ -311,22 +311,22 @@ TEST(Trends, SweepsAreMonotoneWithinTheSlackAndOrderingsHaveAnInconclusiveBand) 
     Store store(dir / "a.db");
     fig10(store, 0.3, 0.5);  // axial relative change 0.5 vs 0.3: stronger beyond 0.05
     const json report = evaluate_trends(store, "smoke");
-    EXPECT_EQ(verdict(report, "pitch_increases_mixing"), kVerdictHolds) << row(report, "pitch_increases_mixing");
-    EXPECT_EQ(verdict(report, "pitch_axial_stronger"), kVerdictHolds) << row(report, "pitch_axial_stronger");
+    EXPECT_EQ(verdict(report, "pitch_increases_mixing"), Verdict::Holds) << row(report, "pitch_increases_mixing");
+    EXPECT_EQ(verdict(report, "pitch_axial_stronger"), Verdict::Holds) << row(report, "pitch_axial_stronger");
   }
   {
     Store store(dir / "b.db");
     fig10(store, 0.3, 0.32);  // within the slack
-    EXPECT_EQ(verdict(evaluate_trends(store, "smoke"), "pitch_axial_stronger"), kVerdictInconclusive);
+    EXPECT_EQ(verdict(evaluate_trends(store, "smoke"), "pitch_axial_stronger"), Verdict::Inconclusive);
   }
   {
     Store store(dir / "c.db");
     fig10(store, 0.5, 0.3);
-    EXPECT_EQ(verdict(evaluate_trends(store, "smoke"), "pitch_axial_stronger"), kVerdictFails);
+    EXPECT_EQ(verdict(evaluate_trends(store, "smoke"), "pitch_axial_stronger"), Verdict::Fails);
   }
   Store falling(dir / "f.db");
   fig10(falling, -0.3, 0.5);
-  EXPECT_EQ(verdict(evaluate_trends(falling, "smoke"), "pitch_increases_mixing"), kVerdictFails);
+  EXPECT_EQ(verdict(evaluate_trends(falling, "smoke"), "pitch_increases_mixing"), Verdict::Fails);
 }
 
 // fig12 (kneading) and fig13 (screws) over the gaps 1, 1.5, 3 mm: each volume's rate grows by the
@@ -352,13 +352,13 @@ TEST(Trends, GapClaimsOrderRelativeChangesWithSlack) {
     expect_verdicts(report, {"gap_increases_screw_mixing", "gap_increases_kneading_cross",
                              "gap_kneading_axial_weak", "gap_effect_larger_for_screws",
                              "gap_stronger_cross_channel"},
-                    kVerdictHolds);
+                    Verdict::Holds);
   }
   {
     Store store(dir / "close.db");  // the screws' V2 change equals the kneading block's (+-0.02)
     gap_sweeps(store, 0.6, 0.04, 0.3, 0.02);
     const json report = evaluate_trends(store, "smoke");
-    EXPECT_EQ(verdict(report, "gap_effect_larger_for_screws"), kVerdictInconclusive)
+    EXPECT_EQ(verdict(report, "gap_effect_larger_for_screws"), Verdict::Inconclusive)
         << row(report, "gap_effect_larger_for_screws");
   }
   Store store(dir / "opposite.db");  // kneading gains more, axially more than across
@@ -366,7 +366,7 @@ TEST(Trends, GapClaimsOrderRelativeChangesWithSlack) {
   const json report = evaluate_trends(store, "smoke");
   expect_verdicts(report, {"gap_kneading_axial_weak", "gap_effect_larger_for_screws",
                            "gap_stronger_cross_channel"},
-                  kVerdictFails);
+                  Verdict::Fails);
 }
 
 TEST(Trends, CombinedImpellerCrossChannelFasterAndVolumeTwoLateStarting) {
@@ -379,13 +379,13 @@ TEST(Trends, CombinedImpellerCrossChannelFasterAndVolumeTwoLateStarting) {
                     [](double t) { return t < 5 ? 0.1 : 1 - 0.9 * std::exp(-0.02 * (t - 5)); }, 20);
     });
     const json report = evaluate_trends(store, "smoke");
-    expect_verdicts(report, {"combined_cross_faster", "combined_v2_lower_early"}, kVerdictHolds);
+    expect_verdicts(report, {"combined_cross_faster", "combined_v2_lower_early"}, Verdict::Holds);
   }
   Store store(dir / "b.db");
   run_study(store, "fig05", "smoke",
             [](const json&) { return result(approach(0.1, 0.02), approach(0.1, 0.05), 20); });
   expect_verdicts(evaluate_trends(store, "smoke"),
-                  {"combined_cross_faster", "combined_v2_lower_early"}, kVerdictFails);
+                  {"combined_cross_faster", "combined_v2_lower_early"}, Verdict::Fails);
 }
 
 TEST(Trends, StaggerClaimsOnRates) {
@@ -400,8 +400,8 @@ TEST(Trends, StaggerClaimsOnRates) {
     });
     return evaluate_trends(store, "smoke");
   };
-  expect_verdicts(fig11("a.db", true), {"stagger_30_best", "stagger_90_anisotropic"}, kVerdictHolds);
-  expect_verdicts(fig11("b.db", false), {"stagger_30_best", "stagger_90_anisotropic"}, kVerdictFails);
+  expect_verdicts(fig11("a.db", true), {"stagger_30_best", "stagger_90_anisotropic"}, Verdict::Holds);
+  expect_verdicts(fig11("b.db", false), {"stagger_30_best", "stagger_90_anisotropic"}, Verdict::Fails);
 }
 
 // fig15 as the paper has it: every partial fill much faster than the full fill (about 3 x
@@ -429,7 +429,7 @@ TEST(Trends, ScrewFillClaimsHoldOnPaperLikeCurvesAndFailOtherwise) {
       return fig15_point(scene["fluid"]["fill_fraction"].get<double>(), paper_like);
     });
     expect_verdicts(evaluate_trends(store, "smoke"), kFig15Claims,
-                    paper_like ? kVerdictHolds : kVerdictFails);
+                    paper_like ? Verdict::Holds : Verdict::Fails);
   }
 }
 
@@ -448,7 +448,7 @@ TEST(Trends, TimesToThresholdGiveRatiosOrInconclusive) {
   const json report = evaluate_trends(store, "smoke");
   expect_verdicts(report, {"kneading_80_sooner", "kneading_90_as_full", "kneading_80_axial_16pct",
                            "kneading_90_axial_marginal"},
-                  kVerdictHolds);
+                  Verdict::Holds);
   EXPECT_NEAR(row(report, "kneading_80_sooner")["measured"]["ratio"].get<double>(), 1.0 / 1.25, 0.01);
 
   Store opposite(dir / "o.db");  // the partial fills slower than the full fill
@@ -460,11 +460,11 @@ TEST(Trends, TimesToThresholdGiveRatiosOrInconclusive) {
   expect_verdicts(evaluate_trends(opposite, "smoke"),
                   {"kneading_80_sooner", "kneading_90_as_full", "kneading_80_axial_16pct",
                    "kneading_90_axial_marginal"},
-                  kVerdictFails);
+                  Verdict::Fails);
 
   Store slow(dir / "slow.db");
   run_study(slow, "fig17", "smoke", [](const json&) { return result(0.5, 0.5, 20); });
-  EXPECT_EQ(verdict(evaluate_trends(slow, "smoke"), "kneading_80_sooner"), kVerdictInconclusive);
+  EXPECT_EQ(verdict(evaluate_trends(slow, "smoke"), "kneading_80_sooner"), Verdict::Inconclusive);
 }
 
 TEST(Trends, ReversedBlockBuildUpTimeAndAxialGain) {
@@ -489,7 +489,7 @@ TEST(Trends, ReversedBlockBuildUpTimeAndAxialGain) {
     expect_verdicts(evaluate_trends(store, "smoke"),
                     {"reversed_block_builds_up", "reversed_block_halves_t08",
                      "reversed_axial_smaller_gain"},
-                    paper_like ? kVerdictHolds : kVerdictFails);
+                    paper_like ? Verdict::Holds : Verdict::Fails);
   }
 }
 
@@ -506,11 +506,11 @@ TEST(Trends, NoFluidInTheClearancesNeedsTheClearanceAnalysis) {
     }
     return evaluate_trends(store, "smoke");
   };
-  EXPECT_EQ(verdict(report_with("none.db", nullptr), "no_fluid_in_clearances"), kVerdictNotRun);
+  EXPECT_EQ(verdict(report_with("none.db", nullptr), "no_fluid_in_clearances"), Verdict::NotRun);
   EXPECT_EQ(verdict(report_with("dry.db", {{"tip_fluid_fraction_mean", 0.02}}), "no_fluid_in_clearances"),
-            kVerdictHolds);
+            Verdict::Holds);
   EXPECT_EQ(verdict(report_with("wet.db", {{"tip_fluid_fraction_mean", 0.4}}), "no_fluid_in_clearances"),
-            kVerdictFails);
+            Verdict::Fails);
 }
 
 TEST(Trends, EveryVerdictShowsTheDensityAndSolidsOfItsRuns) {
@@ -519,7 +519,7 @@ TEST(Trends, EveryVerdictShowsTheDensityAndSolidsOfItsRuns) {
     Store store(dir / "a.db");
     fig09(store, true);
     const json report = evaluate_trends(store, "smoke");
-    EXPECT_EQ(verdict(report, "density_below_1pct"), kVerdictHolds);
+    EXPECT_EQ(verdict(report, "density_below_1pct"), Verdict::Holds);
     const json& r = row(report, "kneading_axial_dominant");
     EXPECT_DOUBLE_EQ(r["max_density_deviation"].get<double>(), 0.005);
     EXPECT_DOUBLE_EQ(r["max_particles_inside_solid"].get<double>(), 3);
@@ -531,9 +531,9 @@ TEST(Trends, EveryVerdictShowsTheDensityAndSolidsOfItsRuns) {
     return result(approach(0.05, 0.04), approach(0.05, 0.12), 60, json::object(), 2.25, density);
   });
   const json report = evaluate_trends(store, "smoke");
-  EXPECT_EQ(verdict(report, "density_below_1pct"), kVerdictFails);
+  EXPECT_EQ(verdict(report, "density_below_1pct"), Verdict::Fails);
   const json& r = row(report, "kneading_axial_dominant");
-  EXPECT_EQ(r["verdict"], kVerdictHolds);
+  EXPECT_EQ(r["verdict"], Verdict::Holds);
   EXPECT_TRUE(r["beyond_paper_density"].get<bool>());
   EXPECT_NE(r["note"].get<std::string>().find("beyond the paper's 1 %"), std::string::npos);
 }

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 
-#include "orchestrator/local_backend.h"
-#include "orchestrator/scheduler.h"
+#include "orchestrator/run/local_backend.h"
+#include "orchestrator/run/scheduler.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {

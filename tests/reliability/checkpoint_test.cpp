@@ -17,9 +17,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "orchestrator/store/store.h"
 #include "solver/io/checkpoint.h"
 #include "solver/io/snapshot.h"
-#include "orchestrator/store.h"
 #include "solver/run/run.h"
 #include "tests/orchestrator/support.h"
 

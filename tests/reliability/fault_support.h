@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "orchestrator/local_backend.h"
-#include "orchestrator/scheduler.h"
-#include "orchestrator/store.h"
+#include "orchestrator/run/local_backend.h"
+#include "orchestrator/run/scheduler.h"
+#include "orchestrator/store/store.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::reliability {

@@ -7,7 +7,7 @@
 
 #include <set>
 
-#include "orchestrator/result_file.h"
+#include "orchestrator/store/result_file.h"
 #include "tests/orchestrator/http_support.h"
 #include "tests/reliability/fault_support.h"
 

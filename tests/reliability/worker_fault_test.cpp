@@ -8,8 +8,8 @@
 #include <cstring>
 #include <fstream>
 
-#include "orchestrator/admission.h"
-#include "orchestrator/run_directory.h"
+#include "orchestrator/run/run_directory.h"
+#include "orchestrator/study/admission.h"
 #include "tests/reliability/fault_support.h"
 
 namespace twinmix::reliability {

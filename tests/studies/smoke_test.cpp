@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "orchestrator/store.h"
-#include "orchestrator/trends.h"
+#include "orchestrator/store/store.h"
+#include "orchestrator/trends/trends.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {
@@ -34,7 +34,7 @@ std::string verdict(const json& report, const std::string& id) {
 }
 
 bool holds(const json& report, const std::string& id) {
-  return verdict(report, id).rfind(kVerdictHolds, 0) == 0;
+  return verdict(report, id).rfind(to_string(Verdict::Holds), 0) == 0;
 }
 
 // fig09, the pitch sweep (fig10) and the kneading-gap sweep (fig12): the claims that hold at the
@@ -53,8 +53,8 @@ TEST(SmokeStudies, Fig09ThePitchAndTheKneadingGapSweepsRunAndTheClaimsThatHoldHo
   for (const auto& row : report["claims"]) {
     const std::string study = row["study"];
     if (study == "fig09" || study == "fig10" || study == "fig12") {
-      EXPECT_NE(row["verdict"], kVerdictNotRun) << row.dump();
-      if (row["verdict"] == kVerdictInconclusive) {
+      EXPECT_NE(row["verdict"], Verdict::NotRun) << row.dump();
+      if (row["verdict"] == Verdict::Inconclusive) {
         EXPECT_FALSE(row["note"].get<std::string>().empty()) << row.dump();
       }
       EXPECT_TRUE(row["max_density_deviation"].is_number()) << row.dump();

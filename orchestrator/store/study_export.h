@@ -1,0 +1,16 @@
+// A study's runs and results as one file: CSV (one row per point, the study's parameters as
+// columns, then state, size, cost and mixing figures) or JSON (the same plus every run's scene,
+// curves, metrics and provenance). Numbers are written so that they read back to the same double.
+#pragma once
+
+#include <string>
+
+#include "orchestrator/store/store.h"
+
+namespace twinmix::orchestrator {
+
+enum class ExportFormat { Csv, Json };
+
+std::string export_study(const Store& store, const StudyRecord& study, ExportFormat format);
+
+}  // namespace twinmix::orchestrator
