@@ -16,7 +16,7 @@ int export_command(const Args& args) {
     std::cerr << "usage: twinmix export --db FILE --study ID|NAME --format csv|json\n";
     return 2;
   }
-  const orc::Store store(db, orc::Store::Access::ReadOnly);
+  const orc::StoreReader store(db);
   const auto study = store.find_study(study_id);
   if (!study) {
     std::cerr << "twinmix export: no study " << study_id << " in " << db << "\n";

@@ -66,7 +66,7 @@ std::map<std::string, orc::RunStatus> stored_states(const std::string& db,
   std::map<std::string, orc::RunStatus> out;
   if (db.empty() || !std::filesystem::exists(db)) return out;
   try {
-    orc::Store store(db, orc::Store::Access::ReadOnly);
+    orc::StoreReader store(db);
     for (const auto& p : study.points) {
       if (auto run = store.run(p.run_id)) out[p.run_id] = run->status;
     }
@@ -212,7 +212,7 @@ int explain(const Args& args) {
               << ")\n";
     return kExitUsage;
   }
-  orc::Store store(db, orc::Store::Access::ReadOnly);
+  orc::StoreReader store(db);
   const auto ids = store.run_ids_with_prefix(prefix, 2);
   if (ids.size() != 1) {
     std::cerr << "twinmix study explain: " << (ids.empty() ? "no run " : "more than one run ")

@@ -89,7 +89,7 @@ int trends_command(const Args& args) {
     std::cerr << "usage: twinmix trends --db FILE [--tier T] [--json]\n";
     return 2;
   }
-  const orc::Store store(db, orc::Store::Access::ReadOnly);
+  const orc::StoreReader store(db);
   nlohmann::json report = orc::evaluate_trends(store, tier);
   const nlohmann::json convergence = orc::evaluate_convergence(store, tier);
   if (has_flag(args, "--json")) {

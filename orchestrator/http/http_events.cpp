@@ -114,7 +114,7 @@ EventHub::Snapshot EventHub::wait(std::uint64_t since, std::chrono::milliseconds
   return out;
 }
 
-bool serve_events(const Store& store, EventHub& hub, const httplib::Request& req,
+bool serve_events(const StoreReader& store, EventHub& hub, const httplib::Request& req,
                   httplib::Response& res, std::size_t max_streams) {
   if (!hub.try_open(max_streams)) {
     res.set_header("Retry-After", std::to_string(kRetryAfter_s));

@@ -59,7 +59,7 @@ class EventHub {
 
 // GET /api/events[?after=EVENT_ID]: a text/event-stream that lasts until the client goes or the
 // hub closes; 503 with Retry-After when `max_streams` are open already. True when it opened.
-bool serve_events(const Store& store, EventHub& hub, const httplib::Request& req,
+bool serve_events(const StoreReader& store, EventHub& hub, const httplib::Request& req,
                   httplib::Response& res, std::size_t max_streams);
 
 }  // namespace twinmix::orchestrator

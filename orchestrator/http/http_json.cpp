@@ -89,7 +89,7 @@ json study_run_json(const StudyRunRecord& row) {
           {"finished_at", optional_json(r.finished_at)}};
 }
 
-json run_detail_json(const Store& store, const RunRecord& r) {
+json run_detail_json(const StoreReader& store, const RunRecord& r) {
   const auto metrics = store.metrics(r.run_id);
   json metric_map = json::object();
   for (const auto& [name, value] : metrics) metric_map[name] = optional_json(value);

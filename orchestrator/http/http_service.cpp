@@ -71,14 +71,14 @@ HttpService::HttpService(Store& store, Scheduler& scheduler, HttpOptions options
                                 "then carry Authorization: Bearer <token>");
   if (options_.threads == 0) throw std::invalid_argument("the server needs at least one thread");
   for (std::size_t i = 0; i < options_.read_connections; ++i)
-    readers_.push_back({std::make_unique<Store>(store_.path(), Store::Access::ReadOnly),
+    readers_.push_back({std::make_unique<StoreReader>(store_.path()),
                         std::make_unique<AnswerCache>()});
   routes();
 }
 
 HttpService::~HttpService() { stop(); }
 
-const Store& HttpService::reader() const {
+const StoreReader& HttpService::reader() const {
   if (readers_.empty()) return store_;
   return *readers_[next_reader_.fetch_add(1, std::memory_order_relaxed) % readers_.size()].store;
 }
@@ -128,7 +128,7 @@ json paged(const json& all, const Page& page) {
 }  // namespace
 
 void HttpService::answer_from(const Request& req, Response& res,
-                              const std::function<void(const Store&, Response&)>& compute) const {
+                              const std::function<void(const StoreReader&, Response&)>& compute) const {
   if (readers_.empty()) return compute(store_, res);
   const Reader& r =
       readers_[next_reader_.fetch_add(1, std::memory_order_relaxed) % readers_.size()];
@@ -197,7 +197,7 @@ void HttpService::routes() {
     send_json(res, 200, {{"status", "ok"}, {"schema_version", reader().schema_version()}});
   });
   server_.Get("/api/studies", [this](const Request& req, Response& res) {
-    answer_from(req, res, [&req](const Store& db, Response& out) {
+    answer_from(req, res, [&req](const StoreReader& db, Response& out) {
       const Page page = page_of(req);
       if (!page.error.empty()) return send_error(out, 400, page.error);
       json list = json::array();
@@ -210,10 +210,10 @@ void HttpService::routes() {
   server_.Post("/api/studies",
                [this](const Request& req, Response& res) { submit_study(req, res); });
   server_.Get(R"(/api/studies/([^/]+))", [this](const Request& req, Response& res) {
-    answer_from(req, res, [&](const Store& db, Response& out) { study(db, req, out); });
+    answer_from(req, res, [&](const StoreReader& db, Response& out) { study(db, req, out); });
   });
   server_.Get(R"(/api/studies/([^/]+)/runs)", [this](const Request& req, Response& res) {
-    answer_from(req, res, [&](const Store& db, Response& out) { study_runs(db, req, out); });
+    answer_from(req, res, [&](const StoreReader& db, Response& out) { study_runs(db, req, out); });
   });
   server_.Post(R"(/api/studies/([^/]+)/cancel)",
                [this](const Request& req, Response& res) { cancel_study(req, res); });
@@ -266,7 +266,7 @@ void HttpService::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-std::optional<StudyRecord> HttpService::find_study(const Store& db,
+std::optional<StudyRecord> HttpService::find_study(const StoreReader& db,
                                                    const std::string& id_or_name) const {
   if (id_or_name.empty() || id_or_name.size() > kMaxIdLength) return std::nullopt;
   return db.find_study(id_or_name);
@@ -324,7 +324,7 @@ void HttpService::submit_study(const Request& req, Response& res) {
   send_json(res, outcome.existed ? 200 : 201, out);
 }
 
-void HttpService::study(const Store& db, const Request& req, Response& res) const {
+void HttpService::study(const StoreReader& db, const Request& req, Response& res) const {
   const auto record = find_study(db, req.matches[1]);
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
   const auto status = db.study_status(record->study_id);
@@ -334,7 +334,7 @@ void HttpService::study(const Store& db, const Request& req, Response& res) cons
   send_json(res, 200, out);
 }
 
-void HttpService::study_runs(const Store& db, const Request& req, Response& res) const {
+void HttpService::study_runs(const StoreReader& db, const Request& req, Response& res) const {
   const auto record = find_study(db, req.matches[1]);
   if (!record) return send_error(res, 404, "no study " + std::string(req.matches[1]));
   const Page page = page_of(req);

@@ -27,7 +27,7 @@ namespace twinmix::orchestrator {
 
 // Evaluates the published trends on a study's results (the trend checker of issue 8).
 using TrendEvaluator =
-    std::function<nlohmann::json(const Store& store, const StudyRecord& study)>;
+    std::function<nlohmann::json(const StoreReader& store, const StudyRecord& study)>;
 
 struct HttpOptions {
   static constexpr std::size_t kDefaultMaxBodyBytes = 1 << 20;
@@ -91,25 +91,25 @@ class HttpService {
  private:
   void routes();
   void submit_study(const httplib::Request& req, httplib::Response& res);
-  void study(const Store& db, const httplib::Request& req, httplib::Response& res) const;
-  void study_runs(const Store& db, const httplib::Request& req, httplib::Response& res) const;
+  void study(const StoreReader& db, const httplib::Request& req, httplib::Response& res) const;
+  void study_runs(const StoreReader& db, const httplib::Request& req, httplib::Response& res) const;
   void cancel_study(const httplib::Request& req, httplib::Response& res);
   void trends(const httplib::Request& req, httplib::Response& res);
   void run(const httplib::Request& req, httplib::Response& res);
   void curves(const httplib::Request& req, httplib::Response& res);
   void section_picture(const httplib::Request& req, httplib::Response& res);
-  std::optional<StudyRecord> find_study(const Store& db, const std::string& id_or_name) const;
+  std::optional<StudyRecord> find_study(const StoreReader& db, const std::string& id_or_name) const;
   // A read connection and the answers it gave.
   struct Reader {
-    std::unique_ptr<Store> store;  // null: the writing Store, and no cache
+    std::unique_ptr<StoreReader> store;  // null: the writing Store, and no cache
     std::unique_ptr<AnswerCache> cache;
   };
   // A read-only connection for this request, in turn.
-  const Store& reader() const;
+  const StoreReader& reader() const;
   // Answers a GET whose body is a function of the database alone: from the cache of a read
   // connection while the database is unchanged, else by `compute` (whose 200 is kept).
   void answer_from(const Request& req, Response& res,
-                   const std::function<void(const Store&, Response&)>& compute) const;
+                   const std::function<void(const StoreReader&, Response&)>& compute) const;
 
   Store& store_;
   Scheduler& scheduler_;

@@ -7,7 +7,7 @@
 
 namespace twinmix::orchestrator {
 
-nlohmann::json trends_for_study(const Store& store, const StudyRecord& study) {
+nlohmann::json trends_for_study(const StoreReader& store, const StudyRecord& study) {
   using nlohmann::json;
   // The claims concern the paper's studies by name: another study is in none of them, and the
   // whole store's evaluation (seconds beside a 10 000-run study) is not needed to say so.

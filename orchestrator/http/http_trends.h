@@ -11,6 +11,6 @@ namespace twinmix::orchestrator {
 
 // {"study_id", "tier", "claims": [...claims whose study_ids include the study...],
 //  "counts": {verdict: n} over those claims, "convergence": {...} (resolution ladders only)}
-nlohmann::json trends_for_study(const Store& store, const StudyRecord& study);
+nlohmann::json trends_for_study(const StoreReader& store, const StudyRecord& study);
 
 }  // namespace twinmix::orchestrator

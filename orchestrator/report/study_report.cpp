@@ -99,7 +99,7 @@ std::string dry_run_table(const ExpandedStudy& study, const std::vector<CostEsti
   return out.str();
 }
 
-std::string summary_table(const Store& store, const StudyRecord& study) {
+std::string summary_table(const StoreReader& store, const StudyRecord& study) {
   std::ostringstream out;
   out << pad("point", 6) << pad("run id", kShortId + 2) << pad("status", 11) << pad("tries", 6)
       << pad("wall s", 9) << pad("<M> one", 9) << pad("<M> two", 9) << pad("t(0.8) one", 11)

@@ -25,6 +25,6 @@ std::string run_progress_line(const StudyRunRecord& row);
 std::string dry_run_table(const ExpandedStudy& study, const std::vector<CostEstimate>& costs,
                           const std::map<std::string, RunStatus>& stored);
 
-std::string summary_table(const Store& store, const StudyRecord& study);
+std::string summary_table(const StoreReader& store, const StudyRecord& study);
 
 }  // namespace twinmix::orchestrator

@@ -38,16 +38,19 @@ std::optional<std::string> version_field(const json& doc, const char* key) {
 
 std::string study_view_name(const std::string& study_id) { return "study_" + study_id; }
 
-Store::Store(std::string path, Access access, std::chrono::milliseconds busy_timeout)
+StoreReader::StoreReader(std::string path, std::chrono::milliseconds busy_timeout)
     : path_(std::move(path)) {
-  db_ = std::make_unique<Database>(
-      path_, access == Access::ReadOnly ? Database::Access::ReadOnly : Database::Access::ReadWrite);
+  db_ = std::make_unique<Database>(path_, Database::Access::ReadOnly);
   sqlite3_busy_timeout(db_->handle(), int(busy_timeout.count()));
   db_->exec("PRAGMA foreign_keys = ON");
-  if (access == Access::ReadOnly) {
-    check_schema();
-    return;
-  }
+  check_schema();
+}
+
+StoreReader::StoreReader(std::string path, std::chrono::milliseconds busy_timeout, Writer)
+    : path_(std::move(path)) {
+  db_ = std::make_unique<Database>(path_, Database::Access::ReadWrite);
+  sqlite3_busy_timeout(db_->handle(), int(busy_timeout.count()));
+  db_->exec("PRAGMA foreign_keys = ON");
   {
     auto mode = db_->prepare("PRAGMA journal_mode = WAL");
     if (!mode.step() || mode.text(0) != "wal") {
@@ -57,10 +60,14 @@ Store::Store(std::string path, Access access, std::chrono::milliseconds busy_tim
   // NORMAL in WAL mode: a killed process loses nothing committed; a power cut may lose the last
   // transactions but never corrupts the database.
   db_->exec("PRAGMA synchronous = NORMAL");
-  migrate();
 }
 
-Store::~Store() = default;
+StoreReader::~StoreReader() = default;
+
+Store::Store(std::string path, std::chrono::milliseconds busy_timeout)
+    : StoreReader(std::move(path), busy_timeout, Writer{}) {
+  migrate();
+}
 
 void Store::migrate() {
   Transaction tx(*db_);  // another process may be migrating the same file: BEGIN IMMEDIATE
@@ -83,7 +90,7 @@ void Store::migrate() {
   tx.commit();
 }
 
-void Store::check_schema() const {
+void StoreReader::check_schema() const {
   const int version = schema_version();
   if (version != latest_schema_version()) {
     throw StoreError(path_ + ": schema version " + std::to_string(version) + ", expected " +
@@ -93,19 +100,19 @@ void Store::check_schema() const {
   }
 }
 
-int Store::schema_version() const {
+int StoreReader::schema_version() const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare("PRAGMA user_version");
   return s.step() ? int(s.integer(0)) : 0;
 }
 
-std::int64_t Store::data_version() const {
+std::int64_t StoreReader::data_version() const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare("PRAGMA data_version");
   return s.step() ? s.integer(0) : -1;
 }
 
-std::string Store::integrity_check() const {
+std::string StoreReader::integrity_check() const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare("PRAGMA integrity_check");
   std::string out;

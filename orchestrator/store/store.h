@@ -1,12 +1,16 @@
 // The SQLite store of studies, runs and their results: one database file in WAL mode with a busy
 // timeout and a versioned schema (schema.h). docs/database.md describes the tables and views.
 //
-// Thread safety: every method may be called from any thread; one connection per Store, used under
-// an internal mutex, so calls are serialised. The orchestrator process is the only writer (the
-// Scheduler holds <db>.lock); other threads or processes that only read (the HTTP handlers, a
-// user's sqlite3 shell) can open their own Store with Access::ReadOnly and are not blocked by
-// writes (WAL). Failures of SQLite (locked, disk full, corrupt) are thrown as StoreError; every
-// write is one transaction, so a failed call leaves the database as it was.
+// Two sides: StoreReader holds every query and opens the file read-only (the HTTP handlers, the
+// trend checker, export, the CLI's reports); Store is a StoreReader that also writes (submission,
+// the run lifecycle), for the Scheduler, which is the only writer (it holds <db>.lock). Readers
+// are never blocked by the writer's transactions (WAL), and code that only reads takes a
+// const StoreReader&.
+//
+// Thread safety: every method may be called from any thread; one connection per object, used
+// under an internal mutex, so calls are serialised. Failures of SQLite (locked, disk full,
+// corrupt) are thrown as StoreError; every write is one transaction, so a failed call leaves the
+// database as it was.
 #pragma once
 
 #include <chrono>
@@ -127,18 +131,16 @@ struct Failure {
   nlohmann::json detail = nlohmann::json::object();  // e.g. the last lines of the child's log
 };
 
-class Store {
+// Every query of the store, on a connection of its own.
+class StoreReader {
  public:
-  enum class Access { ReadWrite, ReadOnly };
   static constexpr std::chrono::milliseconds kDefaultBusyTimeout{10000};
 
-  // ReadWrite creates the file and applies missing migrations; ReadOnly requires the current
-  // schema. Throws StoreError.
-  explicit Store(std::string path, Access access = Access::ReadWrite,
-                 std::chrono::milliseconds busy_timeout = kDefaultBusyTimeout);
-  ~Store();
-  Store(const Store&) = delete;
-  Store& operator=(const Store&) = delete;
+  // Opens `path` read-only; requires the current schema (a Store migrates it). Throws StoreError.
+  explicit StoreReader(std::string path, std::chrono::milliseconds busy_timeout = kDefaultBusyTimeout);
+  virtual ~StoreReader();
+  StoreReader(const StoreReader&) = delete;
+  StoreReader& operator=(const StoreReader&) = delete;
 
   const std::string& path() const { return path_; }
   int schema_version() const;
@@ -148,11 +150,6 @@ class Store {
   std::int64_t data_version() const;
 
   // --- studies
-  // Records the study and its runs in one transaction: new runs are queued, completed and unstable
-  // runs are reused, failed and cancelled ones are queued again with a fresh retry budget.
-  SubmitOutcome submit(const ExpandedStudy& study, int max_attempts);
-  // Cancels the study's unfinished runs that no other live study needs.
-  CancelOutcome cancel_study(const std::string& study_id);
   // By id, else the most recently submitted study of that name.
   std::optional<StudyRecord> find_study(const std::string& id_or_name) const;
   std::vector<StudyStatus> studies() const;
@@ -163,6 +160,47 @@ class Store {
   std::vector<StudyRunRecord> study_runs(const std::string& study_id, std::size_t offset,
                                          std::size_t limit) const;
   std::size_t study_run_count(const std::string& study_id) const;
+
+  // --- runs and results
+  std::optional<RunRecord> run(const std::string& run_id) const;
+  // Whether the run is still running that attempt (false: cancelled from another process).
+  bool is_running(const std::string& run_id, int attempt) const;
+  // Run ids that start with `prefix` (lowercase hex), at most `limit` of them.
+  std::vector<std::string> run_ids_with_prefix(const std::string& prefix, std::size_t limit) const;
+  // (study id, point) of every study point that is this run.
+  std::vector<std::pair<std::string, std::size_t>> points_of_run(const std::string& run_id) const;
+  std::map<std::string, Curve> curves(const std::string& run_id) const;  // by volume
+  std::map<std::string, MixingFigures> mixing_figures(const std::string& run_id) const;
+  std::vector<std::pair<std::string, std::optional<double>>> metrics(
+      const std::string& run_id) const;
+  std::vector<nlohmann::json> provenance(const std::string& run_id) const;  // one per attempt
+  std::vector<EventRecord> events(std::int64_t after_event_id, std::size_t limit,
+                                  const std::optional<std::string>& run_id = std::nullopt) const;
+
+ protected:
+  // A writer's connection: read-write, in WAL mode.
+  struct Writer {};
+  StoreReader(std::string path, std::chrono::milliseconds busy_timeout, Writer);
+  void check_schema() const;
+  RunRecord read_run(Statement& s) const;
+
+  std::string path_;
+  std::unique_ptr<Database> db_;
+  mutable std::mutex mutex_;
+};
+
+// The store's writer: submission and the life of runs, besides every query.
+class Store : public StoreReader {
+ public:
+  // Creates the file and applies missing migrations. Throws StoreError.
+  explicit Store(std::string path, std::chrono::milliseconds busy_timeout = kDefaultBusyTimeout);
+
+  // --- studies
+  // Records the study and its runs in one transaction: new runs are queued, completed and unstable
+  // runs are reused, failed and cancelled ones are queued again with a fresh retry budget.
+  SubmitOutcome submit(const ExpandedStudy& study, int max_attempts);
+  // Cancels the study's unfinished runs that no other live study needs.
+  CancelOutcome cancel_study(const std::string& study_id);
 
   // --- the life of a run (called by the Scheduler)
   std::optional<ClaimedRun> claim_next(const std::string& backend);
@@ -179,8 +217,6 @@ class Store {
   // The end of an attempt whose run was cancelled while it ran.
   void record_cancelled_attempt(const std::string& run_id, int attempt,
                                 const nlohmann::json& provenance);
-  // Whether the run is still running that attempt (false: cancelled from another process).
-  bool is_running(const std::string& run_id, int attempt) const;
   // Runs recorded as running (after a restart: left by a dead orchestrator).
   std::vector<ClaimedRun> running_runs() const;
   // Back to the queue without counting a failure (the orchestrator, not the run, was interrupted).
@@ -190,23 +226,8 @@ class Store {
                  const std::optional<std::string>& run_id = std::nullopt,
                  std::optional<int> attempt = std::nullopt, const nlohmann::json& detail = nullptr);
 
-  // --- runs and results
-  std::optional<RunRecord> run(const std::string& run_id) const;
-  // Run ids that start with `prefix` (lowercase hex), at most `limit` of them.
-  std::vector<std::string> run_ids_with_prefix(const std::string& prefix, std::size_t limit) const;
-  // (study id, point) of every study point that is this run.
-  std::vector<std::pair<std::string, std::size_t>> points_of_run(const std::string& run_id) const;
-  std::map<std::string, Curve> curves(const std::string& run_id) const;  // by volume
-  std::map<std::string, MixingFigures> mixing_figures(const std::string& run_id) const;
-  std::vector<std::pair<std::string, std::optional<double>>> metrics(
-      const std::string& run_id) const;
-  std::vector<nlohmann::json> provenance(const std::string& run_id) const;  // one per attempt
-  std::vector<EventRecord> events(std::int64_t after_event_id, std::size_t limit,
-                                  const std::optional<std::string>& run_id = std::nullopt) const;
-
  private:
   void migrate();
-  void check_schema() const;
   void insert_event(const std::string& kind, const std::string& message,
                     const std::optional<std::string>& study_id,
                     const std::optional<std::string>& run_id, std::optional<int> attempt,
@@ -216,11 +237,6 @@ class Store {
   void submit_run(const StudyPoint& point, const ExpandedStudy& study, int max_attempts,
                   const std::string& now, std::int64_t& seq, SubmitOutcome& out);
   std::int64_t next_queue_seq();
-  RunRecord read_run(Statement& s) const;
-
-  std::string path_;
-  std::unique_ptr<Database> db_;
-  mutable std::mutex mutex_;
 };
 
 // The name of the per-study view whose columns are the study's parameters: study_<id>.

@@ -42,7 +42,7 @@ constexpr const char* kStudyColumns =
 
 }  // namespace
 
-RunRecord Store::read_run(Statement& s) const {
+RunRecord StoreReader::read_run(Statement& s) const {
   RunRecord r;
   r.run_id = s.text(0);
   r.model_version = s.text(1);
@@ -76,7 +76,7 @@ RunRecord Store::read_run(Statement& s) const {
   return r;
 }
 
-std::optional<StudyRecord> Store::find_study(const std::string& id_or_name) const {
+std::optional<StudyRecord> StoreReader::find_study(const std::string& id_or_name) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare(std::string("SELECT ") + kStudyColumns +
                         " FROM studies s WHERE s.study_id = ?1 OR s.name = ?1 "
@@ -86,7 +86,7 @@ std::optional<StudyRecord> Store::find_study(const std::string& id_or_name) cons
   return read_study(s, 0);
 }
 
-std::vector<StudyStatus> Store::studies() const {
+std::vector<StudyStatus> StoreReader::studies() const {
   std::vector<std::string> ids;
   {
     std::lock_guard lock(mutex_);
@@ -100,7 +100,7 @@ std::vector<StudyStatus> Store::studies() const {
   return out;
 }
 
-std::optional<StudyStatus> Store::study_status(const std::string& study_id) const {
+std::optional<StudyStatus> StoreReader::study_status(const std::string& study_id) const {
   std::lock_guard lock(mutex_);
   auto s =
       db_->prepare(std::string("SELECT ") + kStudyColumns + " FROM studies s WHERE s.study_id = ?");
@@ -146,18 +146,18 @@ std::optional<StudyStatus> Store::study_status(const std::string& study_id) cons
   return out;
 }
 
-std::vector<StudyRunRecord> Store::study_runs(const std::string& study_id) const {
+std::vector<StudyRunRecord> StoreReader::study_runs(const std::string& study_id) const {
   return study_runs(study_id, 0, 0);
 }
 
-std::size_t Store::study_run_count(const std::string& study_id) const {
+std::size_t StoreReader::study_run_count(const std::string& study_id) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare("SELECT COUNT(*) FROM study_runs WHERE study_id = ?");
   s.bind(1, study_id);
   return s.step() ? std::size_t(s.integer(0)) : 0;
 }
 
-std::vector<StudyRunRecord> Store::study_runs(const std::string& study_id, std::size_t offset,
+std::vector<StudyRunRecord> StoreReader::study_runs(const std::string& study_id, std::size_t offset,
                                               std::size_t limit) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare(std::string("SELECT ") + kRunColumns +
@@ -176,7 +176,7 @@ std::vector<StudyRunRecord> Store::study_runs(const std::string& study_id, std::
   return out;
 }
 
-std::optional<RunRecord> Store::run(const std::string& run_id) const {
+std::optional<RunRecord> StoreReader::run(const std::string& run_id) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare(std::string("SELECT ") + kRunColumns + " FROM runs r WHERE r.run_id = ?");
   s.bind(1, run_id);
@@ -184,7 +184,7 @@ std::optional<RunRecord> Store::run(const std::string& run_id) const {
   return read_run(s);
 }
 
-std::vector<std::string> Store::run_ids_with_prefix(const std::string& prefix,
+std::vector<std::string> StoreReader::run_ids_with_prefix(const std::string& prefix,
                                                     std::size_t limit) const {
   std::lock_guard lock(mutex_);
   // Hex digits sort below 'g': [prefix, prefix + "g") holds exactly the ids with that prefix.
@@ -197,7 +197,7 @@ std::vector<std::string> Store::run_ids_with_prefix(const std::string& prefix,
   return out;
 }
 
-std::vector<std::pair<std::string, std::size_t>> Store::points_of_run(
+std::vector<std::pair<std::string, std::size_t>> StoreReader::points_of_run(
     const std::string& run_id) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare(
@@ -209,7 +209,7 @@ std::vector<std::pair<std::string, std::size_t>> Store::points_of_run(
   return out;
 }
 
-bool Store::is_running(const std::string& run_id, int attempt) const {
+bool StoreReader::is_running(const std::string& run_id, int attempt) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare(
       "SELECT 1 FROM runs WHERE run_id = ? AND attempt = ? AND "
@@ -218,7 +218,7 @@ bool Store::is_running(const std::string& run_id, int attempt) const {
   return s.step();
 }
 
-std::map<std::string, Curve> Store::curves(const std::string& run_id) const {
+std::map<std::string, Curve> StoreReader::curves(const std::string& run_id) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare("SELECT volume, t_s, m FROM curves WHERE run_id = ? ORDER BY volume, idx");
   s.bind(1, run_id);
@@ -231,7 +231,7 @@ std::map<std::string, Curve> Store::curves(const std::string& run_id) const {
   return out;
 }
 
-std::map<std::string, MixingFigures> Store::mixing_figures(const std::string& run_id) const {
+std::map<std::string, MixingFigures> StoreReader::mixing_figures(const std::string& run_id) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare(
       "SELECT f.volume, f.final_t_s, f.final_m, t.t_m08_s, t.t_m09_s FROM run_final_mixing f "
@@ -246,7 +246,7 @@ std::map<std::string, MixingFigures> Store::mixing_figures(const std::string& ru
   return out;
 }
 
-std::vector<std::pair<std::string, std::optional<double>>> Store::metrics(
+std::vector<std::pair<std::string, std::optional<double>>> StoreReader::metrics(
     const std::string& run_id) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare("SELECT name, value FROM metrics WHERE run_id = ? ORDER BY name");
@@ -256,7 +256,7 @@ std::vector<std::pair<std::string, std::optional<double>>> Store::metrics(
   return out;
 }
 
-std::vector<json> Store::provenance(const std::string& run_id) const {
+std::vector<json> StoreReader::provenance(const std::string& run_id) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare("SELECT detail_json FROM provenance WHERE run_id = ? ORDER BY attempt");
   s.bind(1, run_id);
@@ -265,7 +265,7 @@ std::vector<json> Store::provenance(const std::string& run_id) const {
   return out;
 }
 
-std::vector<EventRecord> Store::events(std::int64_t after_event_id, std::size_t limit,
+std::vector<EventRecord> StoreReader::events(std::int64_t after_event_id, std::size_t limit,
                                        const std::optional<std::string>& run_id) const {
   std::lock_guard lock(mutex_);
   auto s = db_->prepare(

@@ -41,7 +41,7 @@ json mixing_json(const std::map<std::string, MixingFigures>& figures) {
 
 constexpr const char* kVolumes[] = {"one", "two"};
 
-std::string csv(const Store& store, const StudyRecord& study) {
+std::string csv(const StoreReader& store, const StudyRecord& study) {
   std::ostringstream out;
   out << "point,run_id";
   for (const auto& name : study.parameter_names) out << "," << csv_field(name);
@@ -73,7 +73,7 @@ std::string csv(const Store& store, const StudyRecord& study) {
   return out.str();
 }
 
-std::string json_export(const Store& store, const StudyRecord& study) {
+std::string json_export(const StoreReader& store, const StudyRecord& study) {
   json runs = json::array();
   for (const auto& row : store.study_runs(study.study_id)) {
     const RunRecord& r = row.run;
@@ -121,7 +121,7 @@ std::string json_export(const Store& store, const StudyRecord& study) {
 
 }  // namespace
 
-std::string export_study(const Store& store, const StudyRecord& study, ExportFormat format) {
+std::string export_study(const StoreReader& store, const StudyRecord& study, ExportFormat format) {
   return format == ExportFormat::Csv ? csv(store, study) : json_export(store, study);
 }
 

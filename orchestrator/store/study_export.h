@@ -11,6 +11,6 @@ namespace twinmix::orchestrator {
 
 enum class ExportFormat { Csv, Json };
 
-std::string export_study(const Store& store, const StudyRecord& study, ExportFormat format);
+std::string export_study(const StoreReader& store, const StudyRecord& study, ExportFormat format);
 
 }  // namespace twinmix::orchestrator

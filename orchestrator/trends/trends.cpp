@@ -41,7 +41,7 @@ json number_or_null(const std::optional<double>& v) { return v ? json(*v) : json
 
 }  // namespace
 
-json evaluate_trends(const Store& store, const std::string& tier) {
+json evaluate_trends(const StoreReader& store, const std::string& tier) {
   trends::Studies studies;
   for (const auto& name : trends::study_names()) {
     studies.emplace(name, trends::load_study(store, name, tier));
@@ -169,11 +169,11 @@ json convergence_table(const trends::StudyData& study, const std::string& tier) 
 
 }  // namespace
 
-json evaluate_convergence(const Store& store, const std::string& tier) {
+json evaluate_convergence(const StoreReader& store, const std::string& tier) {
   return convergence_table(trends::load_study(store, "convergence", tier), tier);
 }
 
-json convergence_of_study(const Store& store, const StudyRecord& study) {
+json convergence_of_study(const StoreReader& store, const StudyRecord& study) {
   // Only a study with dp among its axes has two resolutions: another one's runs are not read.
   const auto& axes = study.parameter_names;
   if (std::find(axes.begin(), axes.end(), "resolution.dp_mm") == axes.end()) {

@@ -19,7 +19,7 @@ namespace twinmix::orchestrator {
 // "beyond_paper_density", "measured" (object of numbers), "summary" (the numbers as text),
 // "verdict", "note"}, ...], "counts": {"holds": n, ...}, "study_wall_seconds"}. Uses the latest
 // study of each name submitted at `tier`.
-nlohmann::json evaluate_trends(const Store& store, const std::string& tier);
+nlohmann::json evaluate_trends(const StoreReader& store, const std::string& tier);
 
 // The convergence study at `tier`: for each resolution, the largest difference from the finest
 // completed resolution's run over the common samples, of <M>(t) itself and of its gain
@@ -28,9 +28,9 @@ nlohmann::json evaluate_trends(const Store& store, const std::string& tier);
 // {"tier", "study", "study_id", "reference_dp_mm", "rows": [{"dp_mm", "status", "wall_seconds",
 //  "particles", "max_abs_diff_one", "max_abs_diff_two", "max_abs_gain_diff_one",
 //  "max_abs_gain_diff_two", "samples"}]}; "rows" is empty when the study was not run.
-nlohmann::json evaluate_convergence(const Store& store, const std::string& tier);
+nlohmann::json evaluate_convergence(const StoreReader& store, const std::string& tier);
 
 // The same table for any study whose runs differ in resolution.dp_mm ("rows" empty otherwise).
-nlohmann::json convergence_of_study(const Store& store, const StudyRecord& study);
+nlohmann::json convergence_of_study(const StoreReader& store, const StudyRecord& study);
 
 }  // namespace twinmix::orchestrator

@@ -35,7 +35,7 @@ double StudyData::wall_seconds() const {
   return sum;
 }
 
-StudyData load_study(const Store& store, const std::string& name, const std::string& tier) {
+StudyData load_study(const StoreReader& store, const std::string& name, const std::string& tier) {
   std::optional<std::string> latest;
   for (const auto& status : store.studies()) {  // ordered by submission: keep the last
     if (status.study.name == name && status.study.tier == tier) latest = status.study.study_id;
@@ -48,7 +48,7 @@ StudyData load_study(const Store& store, const std::string& name, const std::str
   return load_study_by_id(store, *latest, name);
 }
 
-StudyData load_study_by_id(const Store& store, const std::string& study_id,
+StudyData load_study_by_id(const StoreReader& store, const std::string& study_id,
                            const std::string& name) {
   StudyData out;
   out.name = name;

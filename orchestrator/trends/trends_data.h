@@ -35,9 +35,9 @@ struct StudyData {
 };
 
 // The most recently submitted study called `name` at `tier` (found = false when none).
-StudyData load_study(const Store& store, const std::string& name, const std::string& tier);
+StudyData load_study(const StoreReader& store, const std::string& name, const std::string& tier);
 // The study with this id (its runs; `name` is only carried along).
-StudyData load_study_by_id(const Store& store, const std::string& study_id,
+StudyData load_study_by_id(const StoreReader& store, const std::string& study_id,
                            const std::string& name);
 
 // A value of a resolved (nested) scene by its path "group.key"; null when absent.

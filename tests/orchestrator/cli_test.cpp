@@ -117,7 +117,7 @@ TEST(StudyCommand, CurvesInTheDatabaseAndTheExportEqualResultJsonExactly) {
   const auto out =
       run_program(dir, {kTwinmix, "study", dir / "k.json", "--db", db, "--workers", "1"});
   ASSERT_TRUE(out.exit_code == 0 || out.exit_code == 3) << out.err << out.out;
-  const Store store(db, Store::Access::ReadOnly);
+  const StoreReader store(db);
   const ExpandedStudy study = expand_study(kneading_study(), "");
   const std::string run_id = study.points[0].run_id;
   const json file =
@@ -178,7 +178,7 @@ TEST(StudyCommand, KilledOrchestratorResumesWithoutLosingOrRepeatingRuns) {
       [&] {
         if (!std::filesystem::exists(db)) return false;
         try {
-          const Store store(db, Store::Access::ReadOnly);
+          const StoreReader store(db);
           completed_before.clear();
           children.clear();
           for (const auto& row : store.study_runs(expand_study(spec, "").study_id)) {
@@ -203,13 +203,13 @@ TEST(StudyCommand, KilledOrchestratorResumesWithoutLosingOrRepeatingRuns) {
   }
   std::map<std::string, int> attempts_before;
   {
-    const Store store(db, Store::Access::ReadOnly);
+    const StoreReader store(db);
     for (const auto& id : completed_before) attempts_before[id] = store.run(id)->attempt;
   }
 
   const auto second = run_program(dir, command, 120s);
   ASSERT_EQ(second.exit_code, 0) << second.err << second.out;
-  const Store store(db, Store::Access::ReadOnly);
+  const StoreReader store(db);
   EXPECT_EQ(store.integrity_check(), "ok");
   const auto rows = store.study_runs(expand_study(spec, "").study_id);
   ASSERT_EQ(rows.size(), 6u);

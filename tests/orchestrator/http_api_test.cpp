@@ -317,7 +317,7 @@ TEST(HttpApi, TrendsAnswer501UntilTheCheckerIsWiredAndItsResultWhenItIs) {
     expect_json_error(c.Get(("/api/studies/" + id + "/trends").c_str()), 501, "trend checker");
   }
   HttpOptions options;
-  options.trends = [](const Store&, const StudyRecord& study) {
+  options.trends = [](const StoreReader&, const StudyRecord& study) {
     return json{{"study", study.study_id}, {"claims", json::array()}};
   };
   ServiceFixture f(options);

@@ -129,7 +129,7 @@ TEST(ServeCommand, RunsAStudyWithRealChildrenAndStopsOnSigterm) {
   ::kill(pid, SIGTERM);
   EXPECT_EQ(testing::wait_exit(pid, 10s), 0) << read_text(dir / "err");
   EXPECT_NE(read_text(dir / "err").find("SIGTERM"), std::string::npos);
-  EXPECT_EQ(Store(dir / "s.db", Store::Access::ReadOnly).integrity_check(), "ok");
+  EXPECT_EQ(StoreReader(dir / "s.db").integrity_check(), "ok");
 }
 
 TEST(ServeCommand, RefusesANonLoopbackAddressWithoutAToken) {

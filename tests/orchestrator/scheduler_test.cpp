@@ -63,7 +63,7 @@ class SchedulerTest : public ::testing::Test {
     return s;
   }
 
-  static std::size_t count_events(const Store& store, const std::string& run_id,
+  static std::size_t count_events(const StoreReader& store, const std::string& run_id,
                                   const std::string& kind) {
     std::size_t n = 0;
     for (const auto& e : store.events(0, 10000, run_id)) n += e.kind == kind;
@@ -270,7 +270,7 @@ class LockAfterLaunchBackend : public LocalBackend {
 // tracked: it stayed `running` in the store with nobody waiting for it.
 TEST_F(SchedulerTest, ALockJustAfterALaunchLosesNoRunOfTheBatch) {
   ::setenv("FAKE_SLEEP_S", "30", 1);
-  Store store(dir_ / "s.db", Store::Access::ReadWrite, 100ms);  // writes fail while it is locked
+  Store store(dir_ / "s.db", 100ms);  // writes fail while it is locked
   LocalBackendOptions local;
   local.executable = fake_;
   local.slots = 2;

@@ -83,7 +83,7 @@ class SlurmBackendTest : public testing::SlurmClusterTest {
     return most;
   }
 
-  static std::size_t count_events(const Store& store, const std::string& run_id,
+  static std::size_t count_events(const StoreReader& store, const std::string& run_id,
                                   const std::string& kind, const std::string& text) {
     std::size_t n = 0;
     for (const auto& e : store.events(0, 10000, run_id))
@@ -91,7 +91,7 @@ class SlurmBackendTest : public testing::SlurmClusterTest {
     return n;
   }
 
-  static std::string first_running_job(const Store& store, const ExpandedStudy& s) {
+  static std::string first_running_job(const StoreReader& store, const ExpandedStudy& s) {
     for (const auto& p : s.points) {
       const auto run = store.run(p.run_id);
       if (run && run->status == RunStatus::Running && run->sim_time_s) return run->job;

@@ -29,7 +29,7 @@ constexpr const char* kStudy = R"({
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-void expect_same_curves(const Store& local, const Store& slurm, const std::string& run_id) {
+void expect_same_curves(const StoreReader& local, const StoreReader& slurm, const std::string& run_id) {
   const auto a = local.curves(run_id), b = slurm.curves(run_id);
   ASSERT_EQ(a.size(), b.size());
   ASSERT_FALSE(a.empty());
@@ -48,7 +48,7 @@ void expect_same_curves(const Store& local, const Store& slurm, const std::strin
 }
 
 // Every metric but the wall-clock ones, bit for bit.
-void expect_same_metrics(const Store& local, const Store& slurm, const std::string& run_id) {
+void expect_same_metrics(const StoreReader& local, const StoreReader& slurm, const std::string& run_id) {
   auto a = local.metrics(run_id), b = slurm.metrics(run_id);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -80,8 +80,8 @@ TEST_F(SlurmStudyCommand, SmokeStudyThroughSlurmMatchesLocalWorkersBitForBit) {
   ASSERT_EQ(slurm.exit_code, 0) << slurm.err;
   EXPECT_NE(slurm.err.find("SLURM job arrays"), std::string::npos) << slurm.err;
 
-  const Store a(dir / "local.db", Store::Access::ReadOnly);
-  const Store b(dir / "slurm.db", Store::Access::ReadOnly);
+  const StoreReader a(dir / "local.db");
+  const StoreReader b(dir / "slurm.db");
   const auto studies_a = a.studies(), studies_b = b.studies();
   ASSERT_EQ(studies_a.size(), 1u);
   ASSERT_EQ(studies_b.size(), 1u);

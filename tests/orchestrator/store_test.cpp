@@ -53,7 +53,7 @@ RunResult result_with_curve(std::vector<double> t, std::vector<std::optional<dou
 TEST(Store, NewDatabaseIsMigratedInWalModeAndReopens) {
   TempDir dir;
   const std::string db = dir / "s.db";
-  EXPECT_THROW(Store(db, Store::Access::ReadOnly), StoreError);  // nothing there yet
+  EXPECT_THROW(StoreReader{db}, StoreError);  // nothing there yet
   {
     Store store(db);
     EXPECT_EQ(store.schema_version(), latest_schema_version());
@@ -65,7 +65,7 @@ TEST(Store, NewDatabaseIsMigratedInWalModeAndReopens) {
   Database raw(db, Database::Access::ReadOnly);
   EXPECT_EQ(one_value(raw.handle(), "PRAGMA journal_mode"), "wal");
   EXPECT_EQ(one_value(raw.handle(), "SELECT COUNT(*) FROM runs"), "6");
-  const Store reader(db, Store::Access::ReadOnly);
+  const StoreReader reader(db);
   EXPECT_EQ(reader.integrity_check(), "ok");
 }
 

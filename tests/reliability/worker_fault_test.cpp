@@ -115,7 +115,7 @@ TEST_F(FaultTest, ReaderHoldingAReadTransactionBlocksNoResult) {
 // other runs launched with it (SchedulerTest.ALockJustAfterALaunchLosesNoRunOfTheBatch).
 TEST_F(FaultTest, ExclusiveLockOfAnotherProcessDelaysResultsAndLosesNone) {
   // A busy timeout far below the lock's length, so that writes really fail while it is held.
-  orc::Store store(dir_ / "s.db", orc::Store::Access::ReadWrite, 100ms);
+  orc::Store store(dir_ / "s.db", 100ms);
   // The runs end once the gate exists, which is after the lock is taken. Set before start():
   // each launch copies the environment on the scheduler's thread.
   const std::string gate = dir_ / "gate";

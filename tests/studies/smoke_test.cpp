@@ -46,7 +46,7 @@ TEST(SmokeStudies, Fig09ThePitchAndTheKneadingGapSweepsRunAndTheClaimsThatHoldHo
     ASSERT_EQ(run_study(name, db), 0) << testing::read_text(db + "." + name + ".log");
   }
 
-  const Store store(db, Store::Access::ReadOnly);
+  const StoreReader store(db);
   const json report = evaluate_trends(store, "smoke");
   // Every claim of these studies alone was evaluated on completed runs: decided, or inconclusive
   // for a stated reason (a window, L, a slack), never "not run".
