@@ -393,7 +393,8 @@ void HttpService::section_picture(const Request& req, Response& res) {
     return send_error(res, 404, std::string("no cross-section: ") + e.what());
   }
   if (svg.empty())
-    return send_error(res, 404, "a " + scene.scene.geometry.element + " has no extruder cross-section");
+    return send_error(res, 404, "a " + scene::word(scene.scene.geometry.element) +
+                                    " has no extruder cross-section");
   res.status = 200;
   res.set_header("Cache-Control", "max-age=3600");  // a run's scene never changes
   res.set_content(std::move(svg), "image/svg+xml");

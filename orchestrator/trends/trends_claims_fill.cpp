@@ -5,6 +5,7 @@
 
 #include "orchestrator/trends/trends_checks.h"
 #include "orchestrator/trends/trends_evaluators.h"
+#include "solver/scene/scene.h"
 
 namespace twinmix::orchestrator::trends {
 
@@ -146,7 +147,7 @@ namespace {
 const RunData* fig20_run(const StudyData& study, double stagger) {
   for (const auto& run : study.runs) {
     for (const auto& section : scene_value(run.scene, "geometry.sections")) {
-      if (section.value("element", "") == "kneading" && section.contains("stagger_deg") &&
+      if (section.value("element", "") == scene::word(scene::Element::Kneading) && section.contains("stagger_deg") &&
           std::abs(section["stagger_deg"].get<double>() - stagger) < 1e-9) {
         return &run;
       }
@@ -189,7 +190,7 @@ std::optional<double> kneading_fill(const RunData& run) {
   double z0 = 0, z1 = 0, z = 0;
   for (const auto& section : scene_value(run.scene, "geometry.sections")) {
     const double length = section.value("length_mm", 0.0);
-    if (section.value("element", "") == "kneading") {
+    if (section.value("element", "") == scene::word(scene::Element::Kneading)) {
       z0 = z;
       z1 = z + length;
     }

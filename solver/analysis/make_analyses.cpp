@@ -10,14 +10,6 @@
 #include "solver/analysis/snapshot_analysis.h"
 
 namespace twinmix::analysis {
-namespace {
-
-bool is_extruder(const std::string& element) {
-  return element == "screw" || element == "kneading" || element == "combined";
-}
-
-}  // namespace
-
 std::vector<std::unique_ptr<Analysis>> make_analyses(const scene::Scene& scene,
                                                      const sph::Simulation& sim,
                                                      const std::string& out_dir,
@@ -27,12 +19,12 @@ std::vector<std::unique_ptr<Analysis>> make_analyses(const scene::Scene& scene,
   list.push_back(std::make_unique<ErrorIndicatorAnalysis>(sim, exact_depth));
 
   MixingAnalysis* mixing = nullptr;
-  if (is_extruder(scene.geometry.element) && a.value("mixing", true)) {
+  if (scene::is_extruder(scene.geometry.element) && a.value("mixing", true)) {
     auto m = std::make_unique<MixingAnalysis>(scene, sim);
     mixing = m.get();
     list.push_back(std::move(m));
   }
-  if (is_extruder(scene.geometry.element) && a.value("clearances", true)) {
+  if (scene::is_extruder(scene.geometry.element) && a.value("clearances", true)) {
     list.push_back(std::make_unique<ClearanceAnalysis>(scene, sim));
   }
   FtleAnalysis* ftle = nullptr;

@@ -44,13 +44,13 @@ std::vector<SectionSpec> section_specs(const scene::GeometryParams& g) {
     s.path = std::move(path);
     return s;
   };
-  if (g.element == "screw") return {screw(g.length_mm, g.lead_mm, g.handedness, "geometry")};
-  if (g.element == "kneading") return {kneading(g.length_mm, g.stagger_deg, "geometry")};
+  if (g.element == scene::Element::Screw) return {screw(g.length_mm, g.lead_mm, g.handedness, "geometry")};
+  if (g.element == scene::Element::Kneading) return {kneading(g.length_mm, g.stagger_deg, "geometry")};
   std::vector<SectionSpec> out;
   for (std::size_t i = 0; i < g.sections.size(); ++i) {
     const scene::Section& s = g.sections[i];
     const std::string path = "geometry.sections[" + std::to_string(i) + "]";
-    if (s.element == "screw") {
+    if (s.element == scene::Element::Screw) {
       out.push_back(screw(s.length_mm, s.lead_mm > 0 ? s.lead_mm : g.lead_mm,
                           s.handedness.empty() ? g.handedness : s.handedness, path));
     } else {

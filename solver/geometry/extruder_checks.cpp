@@ -162,10 +162,10 @@ scene::Error combined_seam(const AxialLayout& layout) {
 std::vector<scene::Error> check_extruder(const scene::Scene& scene) {
   std::vector<scene::Error> errors;
   const scene::GeometryParams& g = scene.geometry;
-  if (g.element != "screw" && g.element != "kneading" && g.element != "combined") {
-    return {{"geometry.element", "\"" + g.element + "\" is not an extruder element"}};
+  if (!scene::is_extruder(g.element)) {
+    return {{"geometry.element", "\"" + scene::word(g.element) + "\" is not an extruder element"}};
   }
-  if (g.element == "combined" && g.sections.empty()) {
+  if (g.element == scene::Element::Combined && g.sections.empty()) {
     return {{"geometry.sections", "a combined impeller needs at least one section"}};
   }
   check_radii(g, errors);
@@ -177,7 +177,7 @@ std::vector<scene::Error> check_extruder(const scene::Scene& scene) {
   const double dp = scene.resolution.dp_mm * kMm;
   const double support = 2 * scene.resolution.h_over_dp * dp;
   if (layout.length_m() < kNeighbourCellsAlongZ * support) {
-    errors.push_back({g.element == "combined" ? "geometry.sections" : "geometry.length_mm",
+    errors.push_back({g.element == scene::Element::Combined ? "geometry.sections" : "geometry.length_mm",
                       "the periodic length " + mm(layout.length_m()) + " must hold " +
                           std::to_string(kNeighbourCellsAlongZ) + " neighbour cells of 2h = " +
                           mm(support) + " (at least " + mm(kNeighbourCellsAlongZ * support) + ")"});
@@ -196,9 +196,9 @@ std::vector<scene::Error> check_extruder(const scene::Scene& scene) {
                       "fluid.max_speed_m_s or fluid.sound_speed_m_s"});
   }
   if (g.accept_seam || periodic(layout.total_phase_change_rad())) return errors;
-  if (g.element == "screw") {
+  if (g.element == scene::Element::Screw) {
     errors.push_back(screw_seam(sections[0], layout.total_phase_change_rad()));
-  } else if (g.element == "kneading") {
+  } else if (g.element == scene::Element::Kneading) {
     errors.push_back(kneading_seam(sections[0], layout.total_phase_change_rad()));
   } else {
     errors.push_back(combined_seam(layout));

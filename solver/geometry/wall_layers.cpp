@@ -6,7 +6,7 @@ namespace twinmix::geometry {
 
 std::vector<double> wall_layer_depths_m(const scene::Scene& scene) {
   const double dp = scene.resolution.dp_mm * 1e-3;
-  if (scene.wall.model == "monaghan") return {0.0};
+  if (scene.wall.model == scene::WallModel::Monaghan2003) return {0.0};
   // 1e-9 keeps 2h / dp = 3 (h = 1.5 dp) at three layers despite rounding.
   const int layers = scene.wall.layers > 0
                          ? scene.wall.layers

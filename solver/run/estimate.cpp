@@ -61,9 +61,9 @@ RunEstimate estimate(const scene::Scene& scene) {
   const double layers = double(geometry::wall_layer_depths_m(scene).size());
   RunEstimate e;
   sph::Setup flow;  // what the constants read of a setup: V (eq. 5), at rest and unforced at t = 0
-  if (geo.element == "channel" || geo.element == "annulus") {
+  if (!scene::is_extruder(geo.element)) {
     const double length = validation::periodic_length_m(scene);
-    if (geo.element == "channel") {
+    if (geo.element == scene::Element::Channel) {
       const double h = geo.channel_height_mm * kMm;
       e.fluid_particles = h * length * length / (dp * dp * dp);
       e.wall_particles = 2 * layers * length * length / (dp * dp);

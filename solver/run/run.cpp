@@ -23,10 +23,6 @@ using nlohmann::json;
 // is one pass over the fluid, about 1 % of a step.
 constexpr std::size_t kStabilityCheckEverySteps = 50;
 
-bool is_validation_geometry(const std::string& element) {
-  return element == "channel" || element == "annulus";
-}
-
 void write_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
@@ -42,15 +38,14 @@ void write_atomically(const std::string& path, const std::string& text) {
 
 scene::Resolution validate_scene(const json& user) {
   scene::Resolution r = scene::resolve(user);
-  if (!r.ok() || is_validation_geometry(r.scene.geometry.element)) return r;
+  if (!r.ok() || !scene::is_extruder(r.scene.geometry.element)) return r;
   for (auto& e : geometry::check_extruder(r.scene)) r.errors.push_back(std::move(e));
   return r;
 }
 
 sph::Setup build_setup(const scene::Scene& scene, const geometry::StartOptions& start) {
-  const std::string& element = scene.geometry.element;
-  if (element == "channel") return validation::build_channel(scene);
-  if (element == "annulus") return validation::build_annulus(scene);
+  if (scene.geometry.element == scene::Element::Channel) return validation::build_channel(scene);
+  if (scene.geometry.element == scene::Element::Annulus) return validation::build_annulus(scene);
   return geometry::build_extruder(scene, start);
 }
 
@@ -77,7 +72,7 @@ json run_scene(const scene::Scene& scene, const Options& options) {
     // The exact geometry decides what the wall particles flag as inside a solid (extruders).
     std::optional<geometry::ExtruderGeometry> extruder;
     ExactDepth exact_depth;
-    if (!is_validation_geometry(scene.geometry.element)) {
+    if (scene::is_extruder(scene.geometry.element)) {
       extruder.emplace(scene);
       exact_depth = [&extruder](const Eigen::Vector3d& p, double t_s) {
         return -extruder->signed_distance(p, t_s);

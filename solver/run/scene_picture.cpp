@@ -10,7 +10,7 @@
 namespace twinmix::run {
 
 std::string cross_section_svg(const scene::Scene& scene) {
-  if (scene.geometry.element == "channel" || scene.geometry.element == "annulus") return "";
+  if (!scene::is_extruder(scene.geometry.element)) return "";
   const auto errors = geometry::check_extruder(scene);
   if (!errors.empty()) throw std::invalid_argument(scene::format_errors(errors));
   const geometry::ExtruderGeometry g(scene);

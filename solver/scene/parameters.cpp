@@ -39,11 +39,19 @@ Parameter boolean(std::string path, bool def, std::string description,
           std::move(assign)};
 }
 
+// The words of every value of a choice, for its declaration.
+template <class Choice, std::size_t N>
+std::vector<std::string> words(const Choice (&all)[N]) {
+  std::vector<std::string> out;
+  for (Choice c : all) out.push_back(word(c));
+  return out;
+}
+
 void assign_sections(Scene& s, const json& v) {
   s.geometry.sections.clear();
   for (const auto& item : v) {
     Section section;
-    section.element = item.at("element").get<std::string>();
+    section.element = item.at("element").get<Element>();  // screw or kneading: check_section
     section.length_mm = item.at("length_mm").get<double>();
     section.lead_mm = item.value("lead_mm", 0.0);
     section.handedness = item.value("handedness", std::string());
@@ -80,7 +88,7 @@ std::vector<Parameter> declare() {
        {{"element", "screw"}, {"length_mm", 66.67}}});
 
   return {
-      choice("geometry.element", "kneading", {"kneading", "screw", "combined", "channel", "annulus"},
+      choice("geometry.element", word(Element::Kneading), words(kElements),
              "Impeller element of the extruder, or a validation geometry (channel: plane walls at "
              "y = 0 and y = H; annulus: coaxial cylinders about z)",
              bind(geo, &G::element)),
@@ -174,7 +182,7 @@ std::vector<Parameter> declare() {
               "lattice's did not (docs/physics.md, \"The packed start\")",
               bind(re, &R::packed_start)),
 
-      choice("wall.model", "adami", {"adami", "monaghan"},
+      choice("wall.model", word(WallModel::Adami2012), words(kWallModels),
              "adami: multi-layer dummy particles with pressure extrapolation and no-slip (Adami, "
              "Hu & Adams 2012); monaghan: one layer with the normal repulsive force of Monaghan, "
              "Kos & Issa (2003), the paper's model",

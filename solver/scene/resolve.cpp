@@ -38,7 +38,7 @@ std::string check_section(const json& item, std::vector<Error>& errors, const st
     if (!known.count(key)) errors.push_back({path + "." + key, "unknown key"});
   }
   if (!item.contains("element") || !item["element"].is_string() ||
-      (item["element"] != "screw" && item["element"] != "kneading")) {
+      (item["element"] != word(Element::Screw) && item["element"] != word(Element::Kneading))) {
     errors.push_back({path + ".element", "required: \"screw\" or \"kneading\""});
   }
   if (!item.contains("length_mm") || !item["length_mm"].is_number() ||
@@ -185,7 +185,7 @@ Resolution resolve(const json& user) {
   out.scene.resolved = resolved;
 
   const auto& g = out.scene.geometry;
-  if (g.element == "annulus" && !(g.outer_radius_mm > g.inner_radius_mm)) {
+  if (g.element == Element::Annulus && !(g.outer_radius_mm > g.inner_radius_mm)) {
     out.errors.push_back({"geometry.outer_radius_mm", "must exceed geometry.inner_radius_mm"});
   }
   check_snapshot_times(out.scene, out.errors);

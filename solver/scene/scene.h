@@ -9,9 +9,38 @@
 
 namespace twinmix::scene {
 
+// geometry.element: an extruder's impeller (a combined one is made of sections), or a validation
+// geometry. Declared once: its words in the scene JSON are the serializer's, and the choices of
+// its declaration (parameters.cpp) come from kElements.
+enum class Element { Kneading, Screw, Combined, Channel, Annulus };
+NLOHMANN_JSON_SERIALIZE_ENUM(Element, {{Element::Kneading, "kneading"},
+                                       {Element::Screw, "screw"},
+                                       {Element::Combined, "combined"},
+                                       {Element::Channel, "channel"},
+                                       {Element::Annulus, "annulus"}})
+inline constexpr Element kElements[] = {Element::Kneading, Element::Screw, Element::Combined,
+                                        Element::Channel, Element::Annulus};
+// Screw, kneading or combined: an extruder (the others are the validation geometries).
+inline bool is_extruder(Element e) {
+  return e == Element::Screw || e == Element::Kneading || e == Element::Combined;
+}
+
+// wall.model: Adami, Hu & Adams (2012) dummy layers, or Monaghan, Kos & Issa (2003) boundary
+// forces (the paper's). The same enum selects the wall terms of the time step (sph/walls.h).
+enum class WallModel { Adami2012, Monaghan2003 };
+NLOHMANN_JSON_SERIALIZE_ENUM(WallModel, {{WallModel::Adami2012, "adami"},
+                                         {WallModel::Monaghan2003, "monaghan"}})
+inline constexpr WallModel kWallModels[] = {WallModel::Adami2012, WallModel::Monaghan2003};
+
+// A choice's word as the scene JSON writes it ("kneading", "monaghan").
+template <class Choice>
+std::string word(Choice c) {
+  return nlohmann::json(c).get<std::string>();
+}
+
 // One section of a combined impeller (Figure 2 of the paper).
 struct Section {
-  std::string element{};  // "screw" or "kneading"
+  Element element = Element::Screw;  // screw or kneading
   double length_mm = 0;
   double lead_mm = 0;       // screw only; 0 means geometry.lead_mm
   std::string handedness{};   // screw only; "" means geometry.handedness
@@ -19,7 +48,7 @@ struct Section {
 };
 
 struct GeometryParams {
-  std::string element{};  // screw | kneading | combined | channel | annulus
+  Element element = Element::Kneading;
   // Extruder (section 3 of the paper).
   double length_mm{};
   double tip_radius_mm{};
@@ -64,7 +93,7 @@ struct ResolutionParams {
 };
 
 struct WallParams {
-  std::string model{};  // adami | monaghan
+  WallModel model = WallModel::Adami2012;
   int layers{};         // adami: number of dummy layers; 0 = ceil(2h/dp)
   bool push_out{};      // return fluid found behind a wall surface to it (wall_push_out.cpp)
 };

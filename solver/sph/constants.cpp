@@ -40,7 +40,7 @@ Constants derive_constants(const scene::Scene& scene, const Setup& setup) {
       scene.time.force_cfl,
       setup.body_force_m_s2,
       hydrostatic_density_gradient(rho0, setup.body_force_m_s2, c, setup.domain),
-      scene.wall.model == "monaghan" ? WallModel::Monaghan2003 : WallModel::Adami2012,
+      scene.wall.model,
       scene.physics.density_filter_every_steps,
       scene.wall.push_out,
       DensityDiffusionMolteni2009{scene.physics.density_diffusion_delta},

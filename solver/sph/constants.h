@@ -12,7 +12,7 @@
 
 namespace twinmix::sph {
 
-enum class WallModel { Adami2012, Monaghan2003 };
+using WallModel = scene::WallModel;  // declared with the scene's wall.model
 
 struct Constants {
   double dp_m;

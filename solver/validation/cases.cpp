@@ -108,7 +108,7 @@ CaseResult run_case(const std::string& name, double dp_mm, const std::string& wa
   const scene::Resolution resolution = scene::resolve(case_scene(name, dp_mm, wall_model));
   if (!resolution.ok()) throw std::invalid_argument(scene::format_errors(resolution.errors));
   const scene::Scene& sc = resolution.scene;
-  sph::Setup setup = sc.geometry.element == "channel" ? build_channel(sc) : build_annulus(sc);
+  sph::Setup setup = sc.geometry.element == scene::Element::Channel ? build_channel(sc) : build_annulus(sc);
 
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();

@@ -11,7 +11,7 @@ namespace {
 constexpr double kMm = 1e-3;
 
 int wall_layers(const scene::Scene& scene) {
-  if (scene.wall.model == "monaghan") return 1;
+  if (scene.wall.model == scene::WallModel::Monaghan2003) return 1;
   if (scene.wall.layers > 0) return scene.wall.layers;
   return static_cast<int>(std::ceil(2 * scene.resolution.h_over_dp - 1e-9));
 }
@@ -37,7 +37,7 @@ sph::Setup build_channel(const scene::Scene& scene) {
   const double dx = L / nx, dy = H / ny;
   const double rho0 = scene.fluid.density_kg_m3;
   const double m = rho0 * dx * dy * dx;
-  const bool single_layer = scene.wall.model == "monaghan";
+  const bool single_layer = scene.wall.model == scene::WallModel::Monaghan2003;
 
   sph::Setup s;
   s.domain.lo = {0, 0, 0};
@@ -89,7 +89,7 @@ sph::Setup build_annulus(const scene::Scene& scene) {
   const int nz = count_along(L, dp), nr = count_along(R2 - R1, dp);
   const double dz = L / nz, dr = (R2 - R1) / nr;
   const double rho0 = scene.fluid.density_kg_m3;
-  const bool single_layer = scene.wall.model == "monaghan";
+  const bool single_layer = scene.wall.model == scene::WallModel::Monaghan2003;
 
   sph::Setup s;
   s.domain.lo = {0, 0, 0};

@@ -144,7 +144,7 @@ void expect_sound(const scene::Scene& s) {
   expect_fluid_clear(s, ep);
   expect_fluid_clear_of_wall_particles(s, ep);
   expect_wall_spacing(s, ep);
-  if (s.wall.model == "monaghan") {
+  if (s.wall.model == scene::WallModel::Monaghan2003) {
     expect_impeller_covered(s, ep, 0);
     expect_impeller_covered(s, ep, 1);
   }

@@ -10,7 +10,7 @@ using namespace twinmix::scene;
 TEST(Scene, EmptyGroupIsThePapersBaseCase) {
   const Resolution r = resolve({{"geometry", {{"element", "kneading"}}}});
   ASSERT_TRUE(r.ok()) << format_errors(r.errors);
-  EXPECT_EQ(r.scene.geometry.element, "kneading");
+  EXPECT_EQ(r.scene.geometry.element, Element::Kneading);
   EXPECT_EQ(r.scene.geometry.stagger_deg, 30);
   EXPECT_EQ(r.scene.geometry.length_mm, 75);
   EXPECT_EQ(r.scene.resolution.dp_mm, 0.75);
