@@ -3,10 +3,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "solver/run/result.h"
+
 namespace twinmix::orchestrator {
 namespace {
 
 using nlohmann::json;
+namespace keys = run::result;
 
 // Numeric leaves of a JSON tree as dotted names (diagnostics.max_density_deviation, ...);
 // arrays are series, not metrics, and are left out.
@@ -33,13 +36,13 @@ std::optional<double> number_at(const json& v, const char* key) {
 
 std::string read_curves(const json& curves, RunResult& out) {
   if (!curves.is_object()) return "curves: expected an object";
-  if (!curves.contains("t_s")) return curves.empty() ? "" : "curves: no t_s";
-  if (!curves["t_s"].is_array()) return "curves.t_s: expected a list of numbers";
-  for (const auto& t : curves["t_s"]) {
+  if (!curves.contains(keys::kCurveTimesS)) return curves.empty() ? "" : "curves: no t_s";
+  if (!curves[keys::kCurveTimesS].is_array()) return "curves.t_s: expected a list of numbers";
+  for (const auto& t : curves[keys::kCurveTimesS]) {
     if (!t.is_number()) return "curves.t_s: expected a list of numbers";
     out.t_s.push_back(t.get<double>());
   }
-  for (const auto& [name, volume] : {std::pair{"one", "volume_one"}, {"two", "volume_two"}}) {
+  for (const auto& [name, volume] : {std::pair{"one", keys::kVolumeOne}, {"two", keys::kVolumeTwo}}) {
     if (!curves.contains(volume)) continue;
     const json& values = curves[volume];
     if (!values.is_array() || values.size() != out.t_s.size()) {
@@ -68,43 +71,47 @@ ResultRead parse_result(const json& r) {
     read.error = "result.json: expected an object";
     return read;
   }
-  RunResult out;
-  const std::string status = r.value("status", std::string());
-  if (status == "completed") {
-    out.status = RunStatus::Completed;
-  } else if (status == "unstable") {
-    out.status = RunStatus::Unstable;
-  } else if (status == "failed") {
-    out.status = RunStatus::Failed;
-  } else {
-    read.error = "result.json: status \"" + status + "\" is not completed, unstable or failed";
+  if (r.contains(keys::kResultVersion) && r[keys::kResultVersion] != keys::kVersion) {
+    read.error = "result.json: version " + r[keys::kResultVersion].dump() + ", this twinmix reads " +
+                 std::to_string(keys::kVersion);
     return read;
   }
-  if (r.contains("error"))
-    out.error = r["error"].is_string() ? r["error"].get<std::string>() : r["error"].dump();
-  if (r.contains("scene")) out.scene = r["scene"];
-  if (r.contains("particles") && r["particles"].is_object()) {
-    out.particles_fluid = integer_at(r["particles"], "fluid");
-    out.particles_wall = integer_at(r["particles"], "wall");
+  RunResult out;
+  const json status = r.value(keys::kStatus, json());
+  const std::optional<keys::Status> stated = keys::status_of(status);
+  if (!stated) {
+    read.error = "result.json: status " + status.dump() + " is not completed, unstable or failed";
+    return read;
   }
-  out.steps = integer_at(r, "steps");
-  out.time_s = number_at(r, "time_s");
-  out.wall_seconds = number_at(r, "wall_seconds");
-  if (r.contains("curves")) {
-    const std::string error = read_curves(r["curves"], out);
+  out.status = *stated == keys::Status::Completed  ? RunStatus::Completed
+               : *stated == keys::Status::Unstable ? RunStatus::Unstable
+                                                   : RunStatus::Failed;
+  if (r.contains(keys::kError))
+    out.error = r[keys::kError].is_string() ? r[keys::kError].get<std::string>() : r[keys::kError].dump();
+  if (r.contains(keys::kScene)) out.scene = r[keys::kScene];
+  if (r.contains(keys::kParticles) && r[keys::kParticles].is_object()) {
+    out.particles_fluid = integer_at(r[keys::kParticles], keys::kFluid);
+    out.particles_wall = integer_at(r[keys::kParticles], keys::kWall);
+  }
+  out.steps = integer_at(r, keys::kSteps);
+  out.time_s = number_at(r, keys::kTimeS);
+  out.wall_seconds = number_at(r, keys::kWallSeconds);
+  if (r.contains(keys::kCurves)) {
+    const std::string error = read_curves(r[keys::kCurves], out);
     if (!error.empty()) {
       read.error = "result.json: " + error;
       return read;
     }
   }
-  if (r.contains("error_indicators"))
-    flatten_numbers(r["error_indicators"], "error_indicators", out.metrics);
-  if (r.contains("diagnostics")) {
-    out.diagnostics = r["diagnostics"];
-    flatten_numbers(r["diagnostics"], "diagnostics", out.metrics);
+  if (r.contains(keys::kErrorIndicators))
+    flatten_numbers(r[keys::kErrorIndicators], keys::kErrorIndicators, out.metrics);
+  if (r.contains(keys::kDiagnostics)) {
+    out.diagnostics = r[keys::kDiagnostics];
+    flatten_numbers(r[keys::kDiagnostics], keys::kDiagnostics, out.metrics);
   }
-  if (r.contains("warnings") && r["warnings"].is_array()) out.warnings = r["warnings"];
-  if (r.contains("provenance") && r["provenance"].is_object()) out.provenance = r["provenance"];
+  if (r.contains(keys::kWarnings) && r[keys::kWarnings].is_array()) out.warnings = r[keys::kWarnings];
+  if (r.contains(keys::kProvenance) && r[keys::kProvenance].is_object())
+    out.provenance = r[keys::kProvenance];
   read.result = std::move(out);
   return read;
 }

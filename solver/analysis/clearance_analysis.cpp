@@ -5,6 +5,7 @@
 
 #include "solver/analysis/error_indicators.h"
 #include "solver/analysis/fluid_set.h"
+#include "solver/io/result_keys.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -149,7 +150,7 @@ void ClearanceAnalysis::finish(const sph::Simulation& sim, nlohmann::json& resul
   auto per_s = [span_s](std::int64_t count) {
     return span_s > 0 ? nlohmann::json(double(count) / span_s) : nlohmann::json();
   };
-  result["diagnostics"]["clearances"] = {
+  result[io::result::kDiagnostics]["clearances"] = {
       {"tip_clearance_mm", geometry_.tip_clearance_m() * kMmPerM},
       {"gap_mm", geometry_.gap_m() * kMmPerM},
       {"tip_region_volume_mm3", tip_volume_m3_ * std::pow(kMmPerM, 3)},

@@ -5,6 +5,7 @@
 
 #include "solver/analysis/error_indicators.h"
 #include "solver/analysis/fill_profile.h"
+#include "solver/io/result_keys.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -49,7 +50,7 @@ void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, nlohmann::json& 
   const sph::Particles& ps = sim.particles();
   const double rho0 = sim.constants().rho0_kg_m3;
   const double final_deviation = max_density_deviation(ps, rho0);
-  result["error_indicators"] = {
+  result[io::result::kErrorIndicators] = {
       {"max_density_deviation", std::max(max_density_deviation_, final_deviation)},
       {"final_density_deviation", final_deviation},
       {"max_speed_m_s", std::max(max_speed_m_s_, largest_speed_m_s(ps))},

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "solver/analysis/fill_profile.h"
+#include "solver/io/result_keys.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -36,7 +37,7 @@ void FillProfileAnalysis::finish(const sph::Simulation& sim, nlohmann::json& res
   const double width = d.length(2) / bins_;
   std::vector<double> z_mm(bins_);
   for (int k = 0; k < bins_; ++k) z_mm[k] = (d.lo[2] + (k + 0.5) * width) * kMmPerM;
-  result["diagnostics"]["fill_profile"] = {
+  result[io::result::kDiagnostics]["fill_profile"] = {
       {"bins", bins_},
       {"bin_width_mm", width * kMmPerM},
       {"free_area_mm2", free_volume_per_bin_m3_ / width * kMmPerM * kMmPerM},
@@ -58,7 +59,7 @@ void FillProfileAnalysis::finish(const sph::Simulation& sim, nlohmann::json& res
     out << '\n';
   }
   if (!out) throw std::runtime_error("cannot write " + path);
-  result["diagnostics"]["fill_profile"]["file"] = "fill_profile.csv";
+  result[io::result::kDiagnostics]["fill_profile"]["file"] = "fill_profile.csv";
 }
 
 nlohmann::json FillProfileAnalysis::state() const {

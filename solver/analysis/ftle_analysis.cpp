@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/analysis/fluid_set.h"
+#include "solver/io/result_keys.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -67,7 +68,7 @@ void FtleAnalysis::finish(const sph::Simulation&, nlohmann::json& result, const 
                        {"mean_eq11_1_s", any ? number_or_null(w.mean_eq11) : nlohmann::json()},
                        {"max_eq11_1_s", any ? number_or_null(w.max_eq11) : nlohmann::json()}});
   }
-  result["diagnostics"]["ftle"] = {
+  result[io::result::kDiagnostics]["ftle"] = {
       {"window_s", window_s_},
       {"fit_radius_m", radius_m_},
       {"method",

@@ -6,6 +6,7 @@
 #include "solver/analysis/error_indicators.h"
 #include "solver/analysis/fluid_set.h"
 #include "solver/analysis/mixing_measure.h"
+#include "solver/io/result_keys.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -63,11 +64,13 @@ void MixingAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result,
     one.push_back(number_or_null(mean_one_[k]));
     two.push_back(number_or_null(mean_two_[k]));
   }
-  result["curves"] = {{"t_s", t_s_}, {"volume_one", one}, {"volume_two", two}};
+  result[io::result::kCurves] = {{io::result::kCurveTimesS, t_s_},
+                                 {io::result::kVolumeOne, one},
+                                 {io::result::kVolumeTwo, two}};
   std::size_t n_one = 0, n_two = 0;
   for (std::size_t s = 0; s < volumes_.one.size(); ++s)
     n_one += volumes_.one[s], n_two += volumes_.two[s];
-  result["diagnostics"]["mixing"] = {
+  result[io::result::kDiagnostics]["mixing"] = {
       {"length_m", length_m_},
       {"length_over_h", length_m_ / sim.constants().h_m},
       {"colours", 2},

@@ -12,6 +12,7 @@
 #include "solver/analysis/fluid_set.h"
 #include "solver/analysis/plane_sampling.h"
 #include "solver/analysis/section_picture.h"
+#include "solver/io/result_keys.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -182,7 +183,7 @@ void SectionsAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result
                               const std::string& out_dir) {
   nlohmann::json list = nlohmann::json::array();
   if (count_non_finite(sim.particles()) > 0) {
-    result["diagnostics"]["sections"] = {{"skipped", "non-finite fluid particles"}};
+    result[io::result::kDiagnostics]["sections"] = {{"skipped", "non-finite fluid particles"}};
     return;
   }
   const std::string dir = out_dir.empty() ? std::string() : out_dir + "/sections";
@@ -249,7 +250,7 @@ void SectionsAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result
     }
     list.push_back(entry);
   }
-  result["diagnostics"]["sections"] = list;
+  result[io::result::kDiagnostics]["sections"] = list;
 }
 
 }  // namespace twinmix::analysis

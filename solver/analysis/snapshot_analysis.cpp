@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "solver/analysis/fluid_set.h"
+#include "solver/io/result_keys.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -101,7 +102,7 @@ void SnapshotAnalysis::finish(const sph::Simulation&, nlohmann::json& result,
     info["xdmf"] = std::string(kDirectory) + "/" +
                    std::filesystem::path(series_->xdmf_path()).filename().string();
   }
-  result["diagnostics"]["snapshots"] = info;
+  result[io::result::kDiagnostics]["snapshots"] = info;
 }
 
 nlohmann::json SnapshotAnalysis::state() const {

@@ -4,6 +4,7 @@
 
 #include "orchestrator/run/progress_line.h"
 #include "orchestrator/store/result_file.h"
+#include "solver/run/result.h"
 #include "tests/orchestrator/support.h"
 
 namespace twinmix::orchestrator {
@@ -61,6 +62,13 @@ TEST(ResultFile, MalformedResultsAreErrorsNotCrashes) {
   ASSERT_TRUE(parse_result(r).result);
   EXPECT_TRUE(parse_result(r).result->mixing.empty());
   r.erase("curves");
+  EXPECT_TRUE(parse_result(r).result);
+  // Another version of the file is refused with both versions named; this one is read.
+  r = testing::awkward_result();
+  r[run::result::kResultVersion] = run::result::kVersion + 1;
+  EXPECT_NE(parse_result(r).error.find("version 2, this twinmix reads 1"), std::string::npos)
+      << parse_result(r).error;
+  r[run::result::kResultVersion] = run::result::kVersion;
   EXPECT_TRUE(parse_result(r).result);
 }
 
