@@ -59,6 +59,7 @@ double run_memory_limit_bytes(const run::RunEstimate& e, int threads) {
 }
 
 double run_memory_limit_bytes(const nlohmann::json& resolved_scene, int threads) {
+  if (!kDefaultRunMemoryLimits) return 0;
   const scene::Resolution resolution = run::validate_scene(resolved_scene);
   if (!resolution.ok()) return 0;
   try {

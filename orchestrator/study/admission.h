@@ -35,10 +35,20 @@ AdmissionLimits default_admission_limits();
 // thread stacks, one malloc arena of 64 MiB reserved per thread). Measured with 1, 2 and 16
 // threads: VmPeak 40 / 174 / 1145 MB against VmHWM 23 / 23 / 24 MB at 14.6k particles
 // (docs/reliability.md). 0 when the scene cannot be estimated.
+// A build with AddressSanitizer launches its runs without one: ASan reserves terabytes of
+// address space for its shadow memory at start, so any RLIMIT_AS stops an instrumented run
+// before its first step (an explicit --memory-limit-mb still applies).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kDefaultRunMemoryLimits = false;
+#else
+inline constexpr bool kDefaultRunMemoryLimits = true;
+#endif
 constexpr double kRunAddressSpaceBaseBytes = 256.0 * (1 << 20);
 constexpr double kRunAddressSpacePerThreadBytes = 192.0 * (1 << 20);
 constexpr double kRunMemoryLimitOverEstimate = 2;
 double run_memory_limit_bytes(const run::RunEstimate& estimate, int threads);
+// The limit a run of this scene is launched with when none is configured: the one above, 0 when
+// the scene cannot be estimated or under kDefaultRunMemoryLimits = false.
 double run_memory_limit_bytes(const nlohmann::json& resolved_scene, int threads);
 
 // The reasons to refuse `study` (empty: admitted). One error per refused run, at its point.

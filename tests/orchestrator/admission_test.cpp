@@ -75,8 +75,10 @@ TEST(Admission, ARunBeyondTheCoreSecondsLimitIsRefusedWithItsEstimate) {
 TEST(Admission, ARunsDefaultMemoryLimitFollowsItsEstimate) {
   const json scene = {{"geometry", {{"element", "kneading"}}}, {"resolution", {{"dp_mm", 3.0}}}};
   const run::RunEstimate e = run::estimate(resolved(scene));
-  EXPECT_DOUBLE_EQ(run_memory_limit_bytes(scene, 4),
+  EXPECT_DOUBLE_EQ(run_memory_limit_bytes(e, 4),
                    2 * e.memory_bytes + kRunAddressSpaceBaseBytes + 4 * kRunAddressSpacePerThreadBytes);
+  // What a launch gets: that limit, none under AddressSanitizer, none without an estimate.
+  EXPECT_DOUBLE_EQ(run_memory_limit_bytes(scene, 4), kDefaultRunMemoryLimits ? run_memory_limit_bytes(e, 4) : 0);
   EXPECT_EQ(run_memory_limit_bytes(json{{"geometry", {{"element", "no such"}}}}, 1), 0);
 }
 

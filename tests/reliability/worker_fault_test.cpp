@@ -73,6 +73,8 @@ TEST_F(FaultTest, RunOutOfMemoryFailsAloneWithItsReasonAndTheOthersComplete) {
 // With no limit configured, each run gets one from its estimate (admission.h): the channel run
 // here is estimated at well under 100 MiB, so its limit is about 0.6 GiB and the hog stops there.
 TEST_F(FaultTest, RunWithoutAConfiguredLimitGetsOneFromItsEstimate) {
+  if (!orc::kDefaultRunMemoryLimits)
+    GTEST_SKIP() << "an AddressSanitizer build launches its runs without a default limit (admission.h)";
   orc::Store store(dir_ / "s.db");
   auto s = scheduler(store, 1, /*max_attempts=*/1, /*memory_limit_bytes=*/0);
   s->start();
