@@ -84,7 +84,7 @@ RunEstimate estimate(const scene::Scene& scene) {
     e.wall_particles = s.wall_length_m * layers * g.length_m() / (dp * dp);
     flow.max_speed_m_s = geometry::extruder_flow_speed_m_s(scene, g);
   }
-  e.memory_bytes = kRunBaseBytes + kRunBytesPerParticle * e.particles();
+  e.memory_bytes = e.memory_of_particles();
   const sph::Constants k = sph::derive_constants(scene, flow);
   e.time_step_s = sph::courant_time_step_s(k, k.rho0_kg_m3);
   e.steps = e.time_step_s > 0 ? std::ceil(scene.time.end_s / e.time_step_s) : 0;
@@ -99,7 +99,7 @@ RunEstimate estimate_built(const scene::Scene& scene) {
   RunEstimate e;
   e.fluid_particles = double(setup.particles.n_fluid);
   e.wall_particles = double(setup.particles.n_wall());
-  e.memory_bytes = kRunBaseBytes + kRunBytesPerParticle * e.particles();
+  e.memory_bytes = e.memory_of_particles();
   e.time_step_s = sph::stable_time_step(setup.particles, sph::derive_constants(scene, setup));
   e.steps = e.time_step_s > 0 ? std::ceil(scene.time.end_s / e.time_step_s) : 0;
   return e;

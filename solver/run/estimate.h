@@ -20,6 +20,8 @@ struct RunEstimate {
   double memory_bytes = 0;
   double time_step_s = 0, steps = 0;
   double particles() const { return fluid_particles + wall_particles; }
+  // Peak resident memory of a run of these particles (kRunBaseBytes + kRunBytesPerParticle each).
+  double memory_of_particles() const { return kRunBaseBytes + kRunBytesPerParticle * particles(); }
 };
 
 // Throws std::invalid_argument for a geometry no extruder can have (as the set-up would).

@@ -137,6 +137,18 @@ std::size_t resident_bytes() {
   return resident * std::size_t(::sysconf(_SC_PAGESIZE));
 }
 
+// The quickest of five answers to `ask` (which must succeed each time), in ms.
+double quickest_ms(const std::function<bool()>& ask) {
+  double best_ms = 1e9;
+  for (int i = 0; i < 5; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_TRUE(ask());
+    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(
+                                    std::chrono::steady_clock::now() - start).count());
+  }
+  return best_ms;
+}
+
 // The resident memory grows by less than the body limit while four times the limit is sent.
 TEST(HttpSecurity, AChunkedBodyIsRefusedBeforeItIsRead) {
   HttpOptions options;
@@ -184,16 +196,10 @@ TEST(HttpSecurity, IdleEventStreamsBeyondTheCapGet503AndHealthStaysQuick) {
   EXPECT_EQ(refused, 192);
   EXPECT_EQ(f.service->events().open_streams(), 8u);
   auto c = f.client();
-  double best_ms = 1e9;
-  for (int i = 0; i < 5; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    const auto r = c.Get("/api/health");
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    ASSERT_TRUE(r);
-    EXPECT_EQ(r->status, 200);
-    best_ms = std::min(best_ms, ms);
-  }
-  EXPECT_LT(best_ms, 100) << "with 200 idle event-stream connections open";
+  EXPECT_LT(quickest_ms([&] {
+              const auto r = c.Get("/api/health");
+              return r && r->status == 200;
+            }), 100) << "with 200 idle event-stream connections open";
 }
 
 bool readable_within(int fd, int timeout_ms) {
@@ -232,22 +238,12 @@ TEST(HttpSecurity, IdleConnectionsBeyondAClientsCapAreEvictedWith503AndRequestsS
   EXPECT_EQ(answered, 184);
   EXPECT_EQ(busy, 184);
   EXPECT_EQ(f.service->connections().counted("127.0.0.2"), 16u);
-  const auto quickest_health_ms = [&](const std::function<bool()>& ask) {
-    double best_ms = 1e9;
-    for (int i = 0; i < 5; ++i) {
-      const auto start = std::chrono::steady_clock::now();
-      EXPECT_TRUE(ask());
-      best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(
-                                      std::chrono::steady_clock::now() - start).count());
-    }
-    return best_ms;
-  };
   auto c = f.client();
-  EXPECT_LT(quickest_health_ms([&] {
+  EXPECT_LT(quickest_ms([&] {
               const auto r = c.Get("/api/health");
               return r && r->status == 200;
             }), 100) << "another client, with 16 idle connections held by 127.0.0.2";
-  EXPECT_LT(quickest_health_ms([&] {
+  EXPECT_LT(quickest_ms([&] {
               RawConnection same(f.service->port(), "127.0.0.2");
               return same.send_all("GET /api/health HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n") &&
                      same.receive_some().rfind("HTTP/1.1 200", 0) == 0;
