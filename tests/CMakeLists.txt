@@ -21,6 +21,8 @@ twinmix_test_binary(validation twinmix_validation)
 twinmix_test_binary(geometry twinmix_geometry twinmix_io twinmix_analysis)
 twinmix_test_binary(analysis twinmix_analysis)
 twinmix_test_binary(orchestrator twinmix_orchestrator)
+# Golden results of a few small runs (tests/golden/cases/, docs/validation.md).
+twinmix_test_binary(golden twinmix_run)
 
 # The smoke tier of shipped studies through the real solver (minutes on 2 cores): labelled slow,
 # so the sanitizer pass (scripts/test.sh) leaves it out; the Release pass runs it.
