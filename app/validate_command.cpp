@@ -2,32 +2,43 @@
 
 #include <cstdio>
 #include <iostream>
+#include <iterator>
+#include <optional>
 #include <stdexcept>
 
 #include "app/commands.h"
 #include "solver/validation/cases.h"
 
 namespace twinmix::app {
+namespace {
+
+constexpr const char* kBothWallModels = "both";
+
+}  // namespace
 
 int validate_command(const Args& args) {
-  if (args.empty() || !validation::is_case(args[0])) {
+  const std::optional<validation::Case> flow =
+      args.empty() ? std::nullopt : scene::parse_word(args[0], validation::kCases);
+  if (!flow) {
     if (!args.empty()) std::cerr << "twinmix validate: unknown case '" << args[0] << "'\n";
     std::cerr << "usage: twinmix validate poiseuille|couette|taylor-couette|annulus [--dp MM] "
                  "[--wall adami|monaghan|both] [--json] [--threads N]\n";
     return 2;
   }
-  const std::string name = args[0];
   const bool json = has_flag(args, "--json");
-  const std::string wall = flag_value(args, "--wall", "adami");
-  if (wall != "adami" && wall != "monaghan" && wall != "both") {
+  // --wall: a wall model's word (scene::WallModel), or both of them.
+  const std::string wall = flag_value(args, "--wall", scene::word(scene::WallModel::Adami2012));
+  const std::optional<scene::WallModel> one = scene::parse_word(wall, scene::kWallModels);
+  if (!one && wall != kBothWallModels) {
     throw std::invalid_argument("--wall must be adami, monaghan or both");
   }
   const int threads = threads_flag(args);
   if (threads > 0) omp_set_num_threads(threads);
-  std::vector<double> ladder = validation::default_ladder(name);
+  std::vector<double> ladder = validation::default_ladder(*flow);
   if (has_flag(args, "--dp")) ladder = {number_flag(args, "--dp", 0, 1e-4, 100)};
-  const std::vector<std::string> models =
-      wall == "both" ? std::vector<std::string>{"adami", "monaghan"} : std::vector<std::string>{wall};
+  const std::vector<scene::WallModel> models =
+      one ? std::vector<scene::WallModel>{*one}
+          : std::vector<scene::WallModel>(std::begin(scene::kWallModels), std::end(scene::kWallModels));
 
   if (!json) {
     std::printf("%-15s %-9s %9s %9s %7s %9s %9s %10s %10s\n", "case", "wall", "dp_mm", "particles",
@@ -35,12 +46,12 @@ int validate_command(const Args& args) {
   }
   for (const auto& model : models) {
     for (double dp : ladder) {
-      const validation::CaseResult r = validation::run_case(name, dp, model);
+      const validation::CaseResult r = validation::run_case(*flow, dp, model);
       if (json) {
         std::cout << r.to_json().dump() << std::endl;
       } else {
-        std::printf("%-15s %-9s %9.5f %9zu %7zu %9.2f %9.2f %9.3f%% %9.3f%%\n", r.name.c_str(),
-                    r.wall_model.c_str(), r.dp_mm, r.fluid_particles + r.wall_particles, r.steps,
+        std::printf("%-15s %-9s %9.5f %9zu %7zu %9.2f %9.2f %9.3f%% %9.3f%%\n", scene::word(r.flow).c_str(),
+                    scene::word(r.wall_model).c_str(), r.dp_mm, r.fluid_particles + r.wall_particles, r.steps,
                     r.wall_seconds, r.cpu_seconds, 100 * r.l2_error, 100 * r.linf_error);
         std::fflush(stdout);
       }

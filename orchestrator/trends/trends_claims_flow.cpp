@@ -5,6 +5,7 @@
 
 #include "orchestrator/trends/trends_checks.h"
 #include "orchestrator/trends/trends_evaluators.h"
+#include "solver/scene/scene.h"
 
 namespace twinmix::orchestrator::trends {
 
@@ -12,7 +13,7 @@ using nlohmann::json;
 
 namespace {
 
-const std::vector<json> kElements = {"screw", "kneading"};
+const std::vector<json> kElements = {scene::Element::Screw, scene::Element::Kneading};
 
 // The first flow section of a run (fig09 has one, at mid-length), or null.
 const json* mid_section(const RunData& run) {

@@ -5,6 +5,7 @@
 
 #include "orchestrator/trends/trends_checks.h"
 #include "orchestrator/trends/trends_evaluators.h"
+#include "solver/scene/scene.h"
 
 namespace twinmix::orchestrator::trends {
 
@@ -20,7 +21,7 @@ constexpr double kScrewLinearFrom_s = 10;
 // Figure 5: "At small times (t < 5 s)".
 constexpr double kCombinedEarly_s = 5;
 
-const std::vector<json> kElements = {"screw", "kneading"};
+const std::vector<json> kElements = {scene::Element::Screw, scene::Element::Kneading};
 const std::vector<json> kLeads_mm = {37.5, 50, 75};
 const std::vector<json> kGaps_mm = {1.0, 1.5, 3.0};
 
@@ -90,7 +91,7 @@ Outcome kneading_faster_than_screws(const Studies& s) {
 }
 
 Outcome screws_below_011(const Studies& s) {
-  const Lookup l = lookup(s, "fig09", "geometry.element", {"screw"});
+  const Lookup l = lookup(s, "fig09", "geometry.element", {scene::Element::Screw});
   if (!l.ok()) return with_verdict(Verdict::NotRun, l.missing);
   const RunData& screw = *l.runs[0];
   const auto t_end = end_time(screw);
@@ -125,7 +126,7 @@ Outcome screws_below_011(const Studies& s) {
 }
 
 Outcome kneading_reach_09(const Studies& s) {
-  const Lookup l = lookup(s, "fig09", "geometry.element", {"kneading"});
+  const Lookup l = lookup(s, "fig09", "geometry.element", {scene::Element::Kneading});
   if (!l.ok()) return with_verdict(Verdict::NotRun, l.missing);
   const RunData& knead = *l.runs[0];
   const auto t_end = end_time(knead);
@@ -158,9 +159,9 @@ Outcome kneading_reach_09(const Studies& s) {
 namespace {
 
 // "Volume `faster` mixes clearly faster than the other" on one run of `study`.
-Outcome volume_dominant(const Studies& s, const std::string& study, const json& element,
+Outcome volume_dominant(const Studies& s, const std::string& study, scene::Element element,
                         bool axial) {
-  const Lookup l = lookup(s, study, "geometry.element", {element});
+  const Lookup l = lookup(s, study, "geometry.element", {json(element)});
   if (!l.ok()) return with_verdict(Verdict::NotRun, l.missing);
   const Rates r = rates_of(l.runs);
   if (!r.ok()) return r.failure();
@@ -175,15 +176,15 @@ Outcome volume_dominant(const Studies& s, const std::string& study, const json& 
 }  // namespace
 
 Outcome kneading_axial_dominant(const Studies& s) {
-  return volume_dominant(s, "fig09", "kneading", true);
+  return volume_dominant(s, "fig09", scene::Element::Kneading, true);
 }
 
 Outcome combined_cross_faster(const Studies& s) {
-  return volume_dominant(s, "fig05", "combined", false);
+  return volume_dominant(s, "fig05", scene::Element::Combined, false);
 }
 
 Outcome combined_v2_lower_early(const Studies& s) {
-  const Lookup l = lookup(s, "fig05", "geometry.element", {"combined"});
+  const Lookup l = lookup(s, "fig05", "geometry.element", {scene::Element::Combined});
   if (!l.ok()) return with_verdict(Verdict::NotRun, l.missing);
   const auto g1 = gain_at(*l.runs[0], "one", kCombinedEarly_s);
   const auto g2 = gain_at(*l.runs[0], "two", kCombinedEarly_s);
@@ -320,7 +321,7 @@ struct LinearSlopes {
 
 LinearSlopes screw_slopes(const Studies& s) {
   LinearSlopes out;
-  const Lookup l = lookup(s, "fig09", "geometry.element", {"screw"});
+  const Lookup l = lookup(s, "fig09", "geometry.element", {scene::Element::Screw});
   if (!l.ok()) {
     out.failure = with_verdict(Verdict::NotRun, l.missing);
     return out;

@@ -10,7 +10,9 @@ namespace {
 constexpr double kMm = 1e-3;
 constexpr double kDeg = M_PI / 180;
 
-int handedness_sign(const std::string& handedness) { return handedness == "left" ? -1 : 1; }
+int handedness_sign(scene::Handedness handedness) {
+  return handedness == scene::Handedness::Left ? -1 : 1;
+}
 
 }  // namespace
 
@@ -26,7 +28,7 @@ double screw_phase_change_rad(double length_m, double lead_m, int handedness) {
 }
 
 std::vector<SectionSpec> section_specs(const scene::GeometryParams& g) {
-  auto screw = [&](double length_mm, double lead_mm, const std::string& hand, std::string path) {
+  auto screw = [&](double length_mm, double lead_mm, scene::Handedness hand, std::string path) {
     SectionSpec s;
     s.kind = ElementKind::Screw;
     s.length_m = length_mm * kMm;
@@ -52,7 +54,7 @@ std::vector<SectionSpec> section_specs(const scene::GeometryParams& g) {
     const std::string path = "geometry.sections[" + std::to_string(i) + "]";
     if (s.element == scene::Element::Screw) {
       out.push_back(screw(s.length_mm, s.lead_mm > 0 ? s.lead_mm : g.lead_mm,
-                          s.handedness.empty() ? g.handedness : s.handedness, path));
+                          s.handedness.value_or(g.handedness), path));
     } else {
       out.push_back(
           kneading(s.length_mm, s.stagger_deg != 0 ? s.stagger_deg : g.stagger_deg, path));

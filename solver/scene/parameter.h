@@ -1,5 +1,5 @@
 // The declaration of one scene parameter. Every scene key is declared exactly once, in
-// parameters.cpp; validation, defaults, error messages and docs/scene.md come from it.
+// parameters.def; validation, defaults, error messages and docs/scene.md come from it.
 #pragma once
 
 #include <functional>

@@ -52,7 +52,7 @@ std::string check_section(const json& item, std::vector<Error>& errors, const st
   }
   if (item.contains("handedness") &&
       (!item["handedness"].is_string() ||
-       (item["handedness"] != "right" && item["handedness"] != "left"))) {
+       !parse_word(item["handedness"].get<std::string>(), kHandednesses))) {
     errors.push_back({path + ".handedness", "expected \"right\" or \"left\""});
   }
   if (item.contains("stagger_deg") &&

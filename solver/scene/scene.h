@@ -1,9 +1,11 @@
-// A scene: every input of one SPH run, in groups, with units in the key names.
-// The values are declared once, in parameters.cpp (name, unit, default, range, description);
-// resolve() fills defaults and checks a user's JSON against those declarations.
+// A scene: every input of one SPH run, in groups, with units in the key names. Every parameter
+// is declared once, in parameters.def (name, unit, default, range, description): the structs
+// below take their fields and defaults from it, and resolve() checks a user's JSON against it.
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +13,7 @@ namespace twinmix::scene {
 
 // geometry.element: an extruder's impeller (a combined one is made of sections), or a validation
 // geometry. Declared once: its words in the scene JSON are the serializer's, and the choices of
-// its declaration (parameters.cpp) come from kElements.
+// its declaration (parameters.def) come from kElements.
 enum class Element { Kneading, Screw, Combined, Channel, Annulus };
 NLOHMANN_JSON_SERIALIZE_ENUM(Element, {{Element::Kneading, "kneading"},
                                        {Element::Screw, "screw"},
@@ -38,84 +40,80 @@ std::string word(Choice c) {
   return nlohmann::json(c).get<std::string>();
 }
 
-// One section of a combined impeller (Figure 2 of the paper).
+// geometry.handedness: a right-handed screw conveys in +z when it turns counter-clockwise.
+enum class Handedness { Right, Left };
+NLOHMANN_JSON_SERIALIZE_ENUM(Handedness, {{Handedness::Right, "right"}, {Handedness::Left, "left"}})
+inline constexpr Handedness kHandednesses[] = {Handedness::Right, Handedness::Left};
+
+// The choice whose word this is ("kneading" is Element::Kneading), or nullopt.
+template <class Choice, std::size_t N>
+std::optional<Choice> parse_word(const std::string& text, const Choice (&all)[N]) {
+  for (Choice c : all)
+    if (word(c) == text) return c;
+  return std::nullopt;
+}
+
+// One section of a combined impeller (Figure 2 of the paper). Its keys are checked by
+// resolve.cpp (check_section); unset optional ones take the geometry's value.
 struct Section {
   Element element = Element::Screw;  // screw or kneading
   double length_mm = 0;
-  double lead_mm = 0;       // screw only; 0 means geometry.lead_mm
-  std::string handedness{};   // screw only; "" means geometry.handedness
-  double stagger_deg = 0;   // kneading only; 0 means geometry.stagger_deg
+  double lead_mm = 0;                       // screw only; 0 means geometry.lead_mm
+  std::optional<Handedness> handedness{};  // screw only; unset means geometry.handedness
+  double stagger_deg = 0;                   // kneading only; 0 means geometry.stagger_deg
 };
+void to_json(nlohmann::json& j, const Section& s);  // the keys set, as a user writes them
+void from_json(const nlohmann::json& j, Section& s);
 
+// The paper's combined impeller (Figure 2): screw, kneading block, screw.
+std::vector<Section> paper_sections();
+
+// The fields of one group, with their defaults, from parameters.def.
+#define TWINMIX_FIELD(kind, type, name, def, min, max, unit, description) type name = def;
+
+// The extruder (section 3 of the paper), or a validation geometry: a plane channel (walls at
+// y = 0 and y = H, periodic in x and z) or an annulus (cylinders about z, periodic in z).
 struct GeometryParams {
-  Element element = Element::Kneading;
-  // Extruder (section 3 of the paper).
-  double length_mm{};
-  double tip_radius_mm{};
-  double root_radius_mm{};
-  double barrel_radius_mm{};
-  double gap_mm{};
-  double lead_mm{};
-  std::string handedness{};  // right | left
-  double disc_width_mm{};
-  double stagger_deg{};
-  std::vector<Section> sections{};
-  bool accept_seam{};
-  // Validation geometries: plane channel (walls at y = 0 and y = H, periodic in x and z) and
-  // annulus (cylinders about the z axis, periodic in z).
-  double channel_height_mm{};
-  double periodic_length_mm{};
-  double inner_radius_mm{};
-  double outer_radius_mm{};
+#define TWINMIX_GEOMETRY TWINMIX_FIELD
+#include "solver/scene/parameters.def"
 };
 
 struct FluidParams {
-  double density_kg_m3{};
-  double viscosity_pa_s{};
-  double fill_fraction{};
-  double max_speed_m_s{};    // V in eq. (5); 0 = derived from the scene
-  double sound_speed_m_s{};  // c in eq. (5); 0 = 10 V
-  double gravity_m_s2{};     // along -y, applied only when the fluid has a free surface
-  double initial_overdensity{};  // rho(t=0)/rho0 - 1 for a full fill (paper section 3)
+#define TWINMIX_FLUID TWINMIX_FIELD
+#include "solver/scene/parameters.def"
 };
 
 struct DriveParams {
-  double omega_rad_s{};       // impellers / inner cylinder
-  double spin_up_s{};         // time over which the rotation rises smoothly from rest to omega
-  double wall_speed_m_s{};    // channel: upper wall speed along x (Couette)
-  double body_force_m_s2{};   // channel: along x; annulus: along z (Poiseuille driving)
+#define TWINMIX_DRIVE TWINMIX_FIELD
+#include "solver/scene/parameters.def"
 };
 
 struct ResolutionParams {
-  double dp_mm{};
-  double h_over_dp{};
-  bool packed_start{};  // extruders: the fluid relaxed against the walls before t = 0
+#define TWINMIX_RESOLUTION TWINMIX_FIELD
+#include "solver/scene/parameters.def"
 };
 
 struct WallParams {
-  WallModel model = WallModel::Adami2012;
-  int layers{};         // adami: number of dummy layers; 0 = ceil(2h/dp)
-  bool push_out{};      // return fluid found behind a wall surface to it (wall_push_out.cpp)
+#define TWINMIX_WALL TWINMIX_FIELD
+#include "solver/scene/parameters.def"
 };
 
 struct TimeParams {
-  double end_s{};
-  double output_every_s{};
-  double cfl{};        // factor of eq. (7)
-  double force_cfl{};  // factor of the acceleration criterion dt = k sqrt(h/|a|)
+#define TWINMIX_TIME TWINMIX_FIELD
+#include "solver/scene/parameters.def"
 };
 
 struct StabilityParams {
-  double max_density_deviation{};  // |rho / rho0 - 1| beyond which a run stops as unstable
-  double max_wall_penetration_dp{};  // depth behind a wall surface, in dp, beyond which it stops
+#define TWINMIX_STABILITY TWINMIX_FIELD
+#include "solver/scene/parameters.def"
 };
 
 struct PhysicsParams {
-  double viscosity_xi{};   // xi of eq. (6)
-  double eta2_over_h2{};   // eta^2 / h^2 of eq. (6)
-  int density_filter_every_steps{};  // Shepard filter of the density every N steps; 0 = none
-  double density_diffusion_delta{};  // delta of the density diffusion (D1); 0 = none
+#define TWINMIX_PHYSICS TWINMIX_FIELD
+#include "solver/scene/parameters.def"
 };
+
+#undef TWINMIX_FIELD
 
 struct Scene {
   GeometryParams geometry;

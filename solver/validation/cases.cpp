@@ -34,21 +34,21 @@ constexpr double kCylinderTime_s = 1.0;
 
 double nu() { return kViscosity_pa_s / kDensity_kg_m3; }
 
-Eigen::Vector3d exact_velocity(const std::string& name, const Eigen::Vector3d& x, double t) {
+Eigen::Vector3d exact_velocity(Case flow, const Eigen::Vector3d& x, double t) {
   const double H = kChannelHeight_mm * 1e-3, R1 = kInnerRadius_mm * 1e-3, R2 = kOuterRadius_mm * 1e-3;
-  if (name == "poiseuille") return {poiseuille_u(x.y(), t, H, kPoiseuilleForce_m_s2, nu()), 0, 0};
-  if (name == "couette") return {couette_u(x.y(), t, H, kCouetteWallSpeed_m_s, nu()), 0, 0};
+  if (flow == Case::Poiseuille) return {poiseuille_u(x.y(), t, H, kPoiseuilleForce_m_s2, nu()), 0, 0};
+  if (flow == Case::Couette) return {couette_u(x.y(), t, H, kCouetteWallSpeed_m_s, nu()), 0, 0};
   const double r = std::hypot(x.x(), x.y());
   const Eigen::Vector3d e_theta(-x.y() / r, x.x() / r, 0);
   Eigen::Vector3d v = taylor_couette_u_theta(r, R1, R2, kInnerOmega_rad_s) * e_theta;
-  if (name == "annulus") v.z() = annular_poiseuille_u_z(r, R1, R2, kAnnulusForce_m_s2, nu());
+  if (flow == Case::Annulus) v.z() = annular_poiseuille_u_z(r, R1, R2, kAnnulusForce_m_s2, nu());
   return v;
 }
 
 }  // namespace
 
 json CaseResult::to_json() const {
-  return {{"case", name},
+  return {{"case", flow},
           {"wall_model", wall_model},
           {"dp_mm", dp_mm},
           {"fluid_particles", fluid_particles},
@@ -63,49 +63,36 @@ json CaseResult::to_json() const {
           {"max_density_deviation", max_density_deviation}};
 }
 
-const std::vector<std::string>& case_names() {
-  static const std::vector<std::string> names = {"poiseuille", "couette", "taylor-couette", "annulus"};
-  return names;
-}
-
-bool is_case(const std::string& name) {
-  for (const auto& n : case_names()) {
-    if (n == name) return true;
-  }
-  return false;
-}
-
-json case_scene(const std::string& name, double dp_mm, const std::string& wall_model) {
-  if (!is_case(name)) throw std::invalid_argument("unknown validation case: " + name);
+json case_scene(Case flow, double dp_mm, scene::WallModel wall_model) {
   json s = {{"fluid", {{"viscosity_pa_s", kViscosity_pa_s}, {"density_kg_m3", kDensity_kg_m3}}},
             {"resolution", {{"dp_mm", dp_mm}}},
             {"wall", {{"model", wall_model}}},
             {"analysis", {{"mixing", false}}}};
-  if (name == "poiseuille" || name == "couette") {
-    s["geometry"] = {{"element", "channel"}, {"channel_height_mm", kChannelHeight_mm}};
+  if (flow == Case::Poiseuille || flow == Case::Couette) {
+    s["geometry"] = {{"element", scene::Element::Channel}, {"channel_height_mm", kChannelHeight_mm}};
     s["time"] = {{"end_s", kChannelTime_s}, {"output_every_s", kChannelTime_s / 10}};
-    if (name == "poiseuille") s["drive"] = {{"body_force_m_s2", kPoiseuilleForce_m_s2}};
-    if (name == "couette") s["drive"] = {{"wall_speed_m_s", kCouetteWallSpeed_m_s}};
+    if (flow == Case::Poiseuille) s["drive"] = {{"body_force_m_s2", kPoiseuilleForce_m_s2}};
+    if (flow == Case::Couette) s["drive"] = {{"wall_speed_m_s", kCouetteWallSpeed_m_s}};
   } else {
-    s["geometry"] = {{"element", "annulus"},
+    s["geometry"] = {{"element", scene::Element::Annulus},
                      {"inner_radius_mm", kInnerRadius_mm},
                      {"outer_radius_mm", kOuterRadius_mm}};
     s["time"] = {{"end_s", kCylinderTime_s}, {"output_every_s", kCylinderTime_s / 10}};
     s["drive"] = {{"omega_rad_s", kInnerOmega_rad_s}, {"spin_up_s", 0.0}};
-    if (name == "annulus") s["drive"]["body_force_m_s2"] = kAnnulusForce_m_s2;
+    if (flow == Case::Annulus) s["drive"]["body_force_m_s2"] = kAnnulusForce_m_s2;
   }
   return s;
 }
 
-std::vector<double> default_ladder(const std::string& name) {
+std::vector<double> default_ladder(Case flow) {
   // H/10, H/15, H/20: below H/20 the adami Poiseuille error sits on a 0.15 % floor of the wall
   // treatment (docs/validation.md), so finer levels cost minutes and show nothing new.
-  if (name == "poiseuille" || name == "couette") return {0.1, 1.0 / 15, 0.05};
+  if (flow == Case::Poiseuille || flow == Case::Couette) return {0.1, 1.0 / 15, 0.05};
   return {1.0 / 8, 1.0 / 11, 1.0 / 14};
 }
 
-CaseResult run_case(const std::string& name, double dp_mm, const std::string& wall_model) {
-  const scene::Resolution resolution = scene::resolve(case_scene(name, dp_mm, wall_model));
+CaseResult run_case(Case flow, double dp_mm, scene::WallModel wall_model) {
+  const scene::Resolution resolution = scene::resolve(case_scene(flow, dp_mm, wall_model));
   if (!resolution.ok()) throw std::invalid_argument(scene::format_errors(resolution.errors));
   const scene::Scene& sc = resolution.scene;
   sph::Setup setup = sc.geometry.element == scene::Element::Channel ? build_channel(sc) : build_annulus(sc);
@@ -120,14 +107,14 @@ CaseResult run_case(const std::string& name, double dp_mm, const std::string& wa
   const sph::Particles& ps = sim.particles();
   double err2 = 0, ref2 = 0, err_max = 0, ref_max = 0, rho_dev = 0;
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-    const Eigen::Vector3d exact = exact_velocity(name, {ps.x[i], ps.y[i], ps.z[i]}, sim.time());
+    const Eigen::Vector3d exact = exact_velocity(flow, {ps.x[i], ps.y[i], ps.z[i]}, sim.time());
     const Eigen::Vector3d diff = Eigen::Vector3d(ps.vx[i], ps.vy[i], ps.vz[i]) - exact;
     err2 += diff.squaredNorm(), ref2 += exact.squaredNorm();
     err_max = std::max(err_max, diff.norm()), ref_max = std::max(ref_max, exact.norm());
     rho_dev = std::max(rho_dev, std::abs(ps.rho[i] / sc.fluid.density_kg_m3 - 1));
   }
   CaseResult r;
-  r.name = name;
+  r.flow = flow;
   r.wall_model = wall_model;
   r.dp_mm = dp_mm;
   r.fluid_particles = ps.n_fluid;

@@ -6,11 +6,22 @@
 #include <string>
 #include <vector>
 
+#include "solver/scene/scene.h"
+
 namespace twinmix::validation {
 
+// The analytic flows, by the word `twinmix validate` takes.
+enum class Case { Poiseuille, Couette, TaylorCouette, Annulus };
+NLOHMANN_JSON_SERIALIZE_ENUM(Case, {{Case::Poiseuille, "poiseuille"},
+                                    {Case::Couette, "couette"},
+                                    {Case::TaylorCouette, "taylor-couette"},
+                                    {Case::Annulus, "annulus"}})
+inline constexpr Case kCases[] = {Case::Poiseuille, Case::Couette, Case::TaylorCouette,
+                                  Case::Annulus};
+
 struct CaseResult {
-  std::string name;
-  std::string wall_model;
+  Case flow = Case::Poiseuille;
+  scene::WallModel wall_model = scene::WallModel::Adami2012;
   double dp_mm = 0;
   std::size_t fluid_particles = 0;
   std::size_t wall_particles = 0;
@@ -28,17 +39,13 @@ struct CaseResult {
   nlohmann::json to_json() const;
 };
 
-// "poiseuille", "couette", "taylor-couette", "annulus".
-const std::vector<std::string>& case_names();
-bool is_case(const std::string& name);
-
 // The scene of a case at one resolution, as user JSON (defaults filled by scene::resolve).
-nlohmann::json case_scene(const std::string& name, double dp_mm, const std::string& wall_model);
+nlohmann::json case_scene(Case flow, double dp_mm, scene::WallModel wall_model);
 
 // Resolutions run when --dp is not given, coarsest first.
-std::vector<double> default_ladder(const std::string& name);
+std::vector<double> default_ladder(Case flow);
 
 // Runs the case and compares with the analytic solution at the end time.
-CaseResult run_case(const std::string& name, double dp_mm, const std::string& wall_model);
+CaseResult run_case(Case flow, double dp_mm, scene::WallModel wall_model);
 
 }  // namespace twinmix::validation

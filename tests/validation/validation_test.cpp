@@ -9,28 +9,30 @@ using twinmix::validation::run_case;
 
 namespace {
 
-struct Case {
-  const char* name;
+using twinmix::validation::Case;
+
+struct Limit {
+  Case flow;
   double l2_limit;
 };
 
-class Validation : public ::testing::TestWithParam<Case> {};
+class Validation : public ::testing::TestWithParam<Limit> {};
 
 TEST_P(Validation, CoarsestLevelMeetsThreshold) {
-  const Case c = GetParam();
-  const double dp = twinmix::validation::default_ladder(c.name).front();
-  const auto r = run_case(c.name, dp, "adami");
+  const Limit c = GetParam();
+  const double dp = twinmix::validation::default_ladder(c.flow).front();
+  const auto r = run_case(c.flow, dp, twinmix::scene::WallModel::Adami2012);
   RecordProperty("l2_error", std::to_string(r.l2_error));
-  EXPECT_LT(r.l2_error, c.l2_limit) << c.name << " at dp = " << dp << " mm";
+  EXPECT_LT(r.l2_error, c.l2_limit) << twinmix::scene::word(c.flow) << " at dp = " << dp << " mm";
   // c = 10 V promises density deviations below 1 %.
   EXPECT_LT(r.max_density_deviation, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Validation,
-                         ::testing::Values(Case{"couette", 0.01}, Case{"poiseuille", 0.02},
-                                           Case{"taylor-couette", 0.03}, Case{"annulus", 0.03}),
+                         ::testing::Values(Limit{Case::Couette, 0.01}, Limit{Case::Poiseuille, 0.02},
+                                           Limit{Case::TaylorCouette, 0.03}, Limit{Case::Annulus, 0.03}),
                          [](const auto& info) {
-                           std::string n = info.param.name;
+                           std::string n = twinmix::scene::word(info.param.flow);
                            for (auto& ch : n) ch = ch == '-' ? '_' : ch;
                            return n;
                          });
