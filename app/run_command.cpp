@@ -72,17 +72,25 @@ int run_command(const Args& args) {
   options.command = "twinmix run";
   for (const auto& a : args) options.command += " " + a;
   options.on_progress = progress == "jsonl" ? print_jsonl : print_bar;
-  nlohmann::json result = run::run_scene(resolution.scene, options);
-  const nlohmann::json& resumed = result["checkpoints"]["resumed_from"];
+  const run::RunResult result = run::run_scene(resolution.scene, options);
+  const nlohmann::json resumed = result.checkpoints.is_object()
+                                     ? result.checkpoints.value("resumed_from", nlohmann::json())
+                                     : nlohmann::json();
   if (!resumed.is_null()) {
     std::cerr << "twinmix run: resumed from the checkpoint at t = " << resumed["t_s"] << " s, step "
               << resumed["step"] << "\n";
   }
-  const std::string status = result.value("status", "failed");
-  if (status != "completed") std::cerr << "twinmix run: " << status << ": " << result.value("error", "") << "\n";
-  std::cout << out_dir << "/result.json: " << status << ", " << result.value("steps", 0) << " steps, "
-            << result.value("wall_seconds", 0.0) << " s\n";
-  return status == "completed" ? 0 : status == "unstable" ? kExitUnstable : 1;
+  const std::string status = nlohmann::json(result.status).get<std::string>();
+  if (result.status != run::result::Status::Completed)
+    std::cerr << "twinmix run: " << status << ": " << result.error << "\n";
+  std::cout << out_dir << "/result.json: " << status << ", " << result.steps.value_or(0) << " steps, "
+            << result.wall_seconds << " s\n";
+  switch (result.status) {
+    case run::result::Status::Completed: return 0;
+    case run::result::Status::Unstable: return kExitUnstable;
+    case run::result::Status::Failed: break;
+  }
+  return 1;
 }
 
 }  // namespace twinmix::app

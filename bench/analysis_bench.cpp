@@ -130,7 +130,7 @@ void BM_SectionFinish(benchmark::State& state) {
   analysis::SectionsAnalysis sections(bench_scene(), sim, nullptr);
   const std::string dir = scratch_dir();
   for (auto _ : state) {
-    nlohmann::json result;
+    io::RunResult result;
     sections.finish(sim, result, dir);
   }
   count(state, sim);

@@ -124,8 +124,7 @@ void Scheduler::recover() {
   for (const auto& run : store_.running_runs()) {
     const RunDirectory dir(runs_root_, run.run_id);
     const ResultRead read = read_result_file(dir.result_file());
-    if (read.result && (read.result->status == RunStatus::Completed ||
-                        read.result->status == RunStatus::Unstable)) {
+    if (read.result && read.result->status != run::result::Status::Failed) {
       AttemptContext context;
       context.attempt = run.attempt;
       context.command = "(finished while no orchestrator was running; imported on restart)";
@@ -358,8 +357,7 @@ void Scheduler::finish(Active& active, const ExitInfo& exit) {
   }
   const RunDirectory dir(runs_root_, active.run_id);
   const ResultRead read = read_result_file(dir.result_file());
-  if (read.result &&
-      (read.result->status == RunStatus::Completed || read.result->status == RunStatus::Unstable)) {
+  if (read.result && read.result->status != run::result::Status::Failed) {
     json provenance = attempt_provenance(context, read.result->provenance);
     provenance["exit"] = {{"code", exit.exit_code ? json(*exit.exit_code) : json()},
                           {"signal", exit.signal ? json(*exit.signal) : json()}};
@@ -368,9 +366,9 @@ void Scheduler::finish(Active& active, const ExitInfo& exit) {
     emit({SchedulerEvent::Kind::Finished,
           active.run_id,
           active.attempt,
-          imported ? read.result->status : RunStatus::Cancelled,
+          imported ? run_status_of(read.result->status) : RunStatus::Cancelled,
           {},
-          imported ? to_string(read.result->status) : "finished after it was cancelled"});
+          imported ? to_string(run_status_of(read.result->status)) : "finished after it was cancelled"});
     return;
   }
   Failure failure;

@@ -237,21 +237,24 @@ bool Store::import_result(const std::string& run_id, int attempt, const RunResul
     if (!q.step()) return false;
   }
   const std::string now = iso_now();
-  const bool completed = r.status == RunStatus::Completed;
+  const RunStatus status = run_status_of(r.status);
+  const bool completed = status == RunStatus::Completed;
   {
     auto u = db_->prepare(
         "UPDATE runs SET status = ?, progress = CASE WHEN ? THEN 1 ELSE progress END, "
         "particles_fluid = ?, particles_wall = ?, steps = ?, time_s = ?, wall_seconds = ?, "
         "error = ?, warnings_json = ?, diagnostics_json = ?, exit_code = NULL, exit_signal = NULL, "
         "eta_s = 0, finished_at = ?, updated_at = ? WHERE run_id = ?");
-    u.bind(1, to_string(r.status)).bind(2, completed).bind(3, r.particles_fluid);
-    u.bind(4, r.particles_wall).bind(5, r.steps).bind(6, r.time_s).bind(7, r.wall_seconds);
+    const auto fluid = r.particles ? std::optional(r.particles->fluid) : std::nullopt;
+    const auto wall = r.particles ? std::optional(r.particles->wall) : std::nullopt;
+    u.bind(1, to_string(status)).bind(2, completed).bind(3, fluid).bind(4, wall);
+    u.bind(5, r.steps).bind(6, r.time_s).bind(7, r.wall_seconds);
     if (completed) {
       u.bind_null(8);
     } else {
       u.bind(8, r.error);
     }
-    u.bind(9, dump(r.warnings)).bind(10, dump(r.diagnostics)).bind(11, now).bind(12, now);
+    u.bind(9, dump(json(r.warnings))).bind(10, dump(r.diagnostics)).bind(11, now).bind(12, now);
     u.bind(13, run_id).run();
   }
   for (const char* table :
@@ -260,10 +263,11 @@ bool Store::import_result(const std::string& run_id, int attempt, const RunResul
     d.bind(1, run_id).run();
   }
   auto c = db_->prepare("INSERT INTO curves (run_id, volume, idx, t_s, m) VALUES (?, ?, ?, ?, ?)");
-  for (const auto& [volume, series] : r.mixing) {
-    for (std::size_t i = 0; i < series.size(); ++i) {
+  for (const auto& [volume, series] :
+       {std::pair{"one", &r.curves.volume_one}, std::pair{"two", &r.curves.volume_two}}) {
+    for (std::size_t i = 0; i < series->size(); ++i) {
       c.reset();
-      c.bind(1, run_id).bind(2, volume).bind(3, i).bind(4, r.t_s[i]).bind(5, series[i]).run();
+      c.bind(1, run_id).bind(2, volume).bind(3, i).bind(4, r.curves.t_s[i]).bind(5, (*series)[i]).run();
     }
   }
   auto m = db_->prepare("INSERT OR REPLACE INTO metrics (run_id, name, value) VALUES (?, ?, ?)");
@@ -272,7 +276,7 @@ bool Store::import_result(const std::string& run_id, int attempt, const RunResul
     m.reset();
     m.bind(1, run_id).bind(2, name).bind(3, *value).run();
   };
-  for (const auto& [name, value] : r.metrics) metric(name, value);
+  for (const auto& [name, value] : metrics_of(r)) metric(name, value);
   metric("wall_seconds", r.wall_seconds);
   metric("time_s", r.time_s);
   if (r.steps) metric("steps", double(*r.steps));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solver/analysis/error_indicators.h"
+#include "solver/io/run_result.h"
 #include "solver/scene/scene.h"
 #include "solver/sph/simulation.h"
 
@@ -19,9 +20,10 @@ class Analysis {
   virtual ~Analysis() = default;
   // Called at t = 0 and at every output time (multiples of time.output_every_s, and the end).
   virtual void at_output(const sph::Simulation& sim) = 0;
-  // Adds this analysis' results to the run's result.json and writes its files into out_dir
+  // Adds this analysis' results to the run's result (its curves, or its entry of diagnostics)
+  // and writes its files into out_dir
   // (may be empty: then no files are written).
-  virtual void finish(const sph::Simulation& sim, nlohmann::json& result,
+  virtual void finish(const sph::Simulation& sim, io::RunResult& result,
                       const std::string& out_dir) = 0;
   // Everything at_output() has accumulated, exactly (doubles round-trip through the checkpoint's
   // CBOR), and its inverse: restore() on an analysis constructed for the resumed simulation makes
@@ -31,7 +33,7 @@ class Analysis {
 };
 
 // The analyses the scene's analysis group asks for, constructed at t = 0 (colours are assigned
-// then). Curves go to result["curves"] = {"t_s": [...], "volume_one": [...], "volume_two": [...]}.
+// then). The mixing curves go to RunResult::curves.
 // out_dir: where analyses that write during the run (snapshots) put their files; when empty they
 // keep their data in memory until finish(). The error indicators are always included.
 // exact_depth: the geometry's exact depth behind the walls, which confirms the error indicators'

@@ -5,7 +5,7 @@
 
 #include "solver/analysis/error_indicators.h"
 #include "solver/analysis/fluid_set.h"
-#include "solver/io/result_keys.h"
+#include "solver/io/run_result.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -136,7 +136,7 @@ void ClearanceAnalysis::at_output(const sph::Simulation& sim) {
   intermesh_particles_.push_back(intermesh);
 }
 
-void ClearanceAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result,
+void ClearanceAnalysis::finish(const sph::Simulation& sim, io::RunResult& result,
                                const std::string&) {
   double sum = 0, largest = 0;
   std::size_t counted = 0;
@@ -150,7 +150,7 @@ void ClearanceAnalysis::finish(const sph::Simulation& sim, nlohmann::json& resul
   auto per_s = [span_s](std::int64_t count) {
     return span_s > 0 ? nlohmann::json(double(count) / span_s) : nlohmann::json();
   };
-  result[io::result::kDiagnostics]["clearances"] = {
+  result.diagnostics["clearances"] = {
       {"tip_clearance_mm", geometry_.tip_clearance_m() * kMmPerM},
       {"gap_mm", geometry_.gap_m() * kMmPerM},
       {"tip_region_volume_mm3", tip_volume_m3_ * std::pow(kMmPerM, 3)},

@@ -5,7 +5,7 @@
 
 #include "solver/analysis/error_indicators.h"
 #include "solver/analysis/fill_profile.h"
-#include "solver/io/result_keys.h"
+#include "solver/io/run_result.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -16,10 +16,6 @@ double largest_speed_m_s(const sph::Particles& ps) {
     v2 = std::max(v2, ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i]);
   }
   return std::sqrt(v2);
-}
-
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
 
 }  // namespace
@@ -45,21 +41,21 @@ void ErrorIndicatorAnalysis::at_output(const sph::Simulation& sim) {
   max_inside_ = std::max(max_inside_, p.inside), max_escaped_ = std::max(max_escaped_, p.escaped);
 }
 
-void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result,
+void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, io::RunResult& result,
                                     const std::string&) {
   const sph::Particles& ps = sim.particles();
   const double rho0 = sim.constants().rho0_kg_m3;
   const double final_deviation = max_density_deviation(ps, rho0);
-  result[io::result::kErrorIndicators] = {
+  result.error_indicators = {
       {"max_density_deviation", std::max(max_density_deviation_, final_deviation)},
       {"final_density_deviation", final_deviation},
       {"max_speed_m_s", std::max(max_speed_m_s_, largest_speed_m_s(ps))},
       {"final_max_speed_m_s", largest_speed_m_s(ps)},
-      {"mass_relative_change", number_or_null(fluid_mass(ps) / mass0_kg_ - 1)},
+      {"mass_relative_change", io::finite_or_null(fluid_mass(ps) / mass0_kg_ - 1)},
       {"fluid_particles_lost",
        static_cast<long long>(fluid0_) - static_cast<long long>(ps.n_fluid)},
       {"max_volume_relative_change", max_volume_change_},
-      {"final_volume_relative_change", number_or_null(fluid_volume(ps) / volume0_m3_ - 1)},
+      {"final_volume_relative_change", io::finite_or_null(fluid_volume(ps) / volume0_m3_ - 1)},
       {"max_particles_inside_solid", max_inside_},
       {"final_particles_inside_solid", last_inside_},
       {"max_particles_escaped", max_escaped_},

@@ -10,7 +10,7 @@ class ErrorIndicatorAnalysis : public Analysis {
  public:
   explicit ErrorIndicatorAnalysis(const sph::Simulation& sim, ExactDepth exact_depth = {});
   void at_output(const sph::Simulation& sim) override;
-  void finish(const sph::Simulation& sim, nlohmann::json& result,
+  void finish(const sph::Simulation& sim, io::RunResult& result,
               const std::string& out_dir) override;
   nlohmann::json state() const override;
   void restore(const nlohmann::json& state) override;

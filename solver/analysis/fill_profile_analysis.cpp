@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "solver/analysis/fill_profile.h"
-#include "solver/io/result_keys.h"
+#include "solver/io/run_result.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -31,13 +31,13 @@ void FillProfileAnalysis::at_output(const sph::Simulation& sim) {
   fraction_.push_back(std::move(volume));
 }
 
-void FillProfileAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result,
+void FillProfileAnalysis::finish(const sph::Simulation& sim, io::RunResult& result,
                                  const std::string& out_dir) {
   const sph::Domain& d = sim.domain();
   const double width = d.length(2) / bins_;
   std::vector<double> z_mm(bins_);
   for (int k = 0; k < bins_; ++k) z_mm[k] = (d.lo[2] + (k + 0.5) * width) * kMmPerM;
-  result[io::result::kDiagnostics]["fill_profile"] = {
+  result.diagnostics["fill_profile"] = {
       {"bins", bins_},
       {"bin_width_mm", width * kMmPerM},
       {"free_area_mm2", free_volume_per_bin_m3_ / width * kMmPerM * kMmPerM},
@@ -59,7 +59,7 @@ void FillProfileAnalysis::finish(const sph::Simulation& sim, nlohmann::json& res
     out << '\n';
   }
   if (!out) throw std::runtime_error("cannot write " + path);
-  result[io::result::kDiagnostics]["fill_profile"]["file"] = "fill_profile.csv";
+  result.diagnostics["fill_profile"]["file"] = "fill_profile.csv";
 }
 
 nlohmann::json FillProfileAnalysis::state() const {

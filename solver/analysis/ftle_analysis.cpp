@@ -4,17 +4,13 @@
 #include <cmath>
 
 #include "solver/analysis/fluid_set.h"
-#include "solver/io/result_keys.h"
+#include "solver/io/run_result.h"
 
 namespace twinmix::analysis {
 namespace {
 
 // A window closes at an output within this fraction of T before its nominal end (round-off).
 constexpr double kWindowEndTolerance = 1e-9;
-
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
 
 }  // namespace
 
@@ -56,19 +52,19 @@ void FtleAnalysis::close_window(const sph::Simulation& sim) {
   start_s_ = sim.time();
 }
 
-void FtleAnalysis::finish(const sph::Simulation&, nlohmann::json& result, const std::string&) {
+void FtleAnalysis::finish(const sph::Simulation&, io::RunResult& result, const std::string&) {
   nlohmann::json windows = nlohmann::json::array();
   for (const Window& w : windows_) {
     const bool any = w.fitted > 0;
     windows.push_back({{"t_start_s", w.start_s},
                        {"t_end_s", w.end_s},
                        {"fitted_particles", w.fitted},
-                       {"mean_1_s", any ? number_or_null(w.mean) : nlohmann::json()},
-                       {"max_1_s", any ? number_or_null(w.max) : nlohmann::json()},
-                       {"mean_eq11_1_s", any ? number_or_null(w.mean_eq11) : nlohmann::json()},
-                       {"max_eq11_1_s", any ? number_or_null(w.max_eq11) : nlohmann::json()}});
+                       {"mean_1_s", any ? io::finite_or_null(w.mean) : nlohmann::json()},
+                       {"max_1_s", any ? io::finite_or_null(w.max) : nlohmann::json()},
+                       {"mean_eq11_1_s", any ? io::finite_or_null(w.mean_eq11) : nlohmann::json()},
+                       {"max_eq11_1_s", any ? io::finite_or_null(w.max_eq11) : nlohmann::json()}});
   }
-  result[io::result::kDiagnostics]["ftle"] = {
+  result.diagnostics["ftle"] = {
       {"window_s", window_s_},
       {"fit_radius_m", radius_m_},
       {"method",

@@ -14,7 +14,7 @@ class FtleAnalysis : public Analysis {
  public:
   FtleAnalysis(const scene::Scene& scene, const sph::Simulation& sim);
   void at_output(const sph::Simulation& sim) override;
-  void finish(const sph::Simulation& sim, nlohmann::json& result,
+  void finish(const sph::Simulation& sim, io::RunResult& result,
               const std::string& out_dir) override;
   nlohmann::json state() const override;
   void restore(const nlohmann::json& state) override;

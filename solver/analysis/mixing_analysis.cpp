@@ -6,7 +6,7 @@
 #include "solver/analysis/error_indicators.h"
 #include "solver/analysis/fluid_set.h"
 #include "solver/analysis/mixing_measure.h"
-#include "solver/io/result_keys.h"
+#include "solver/io/run_result.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -19,10 +19,6 @@ double mixing_length_m(const scene::Scene& scene, double h_m) {
   const double fixed_mm = scene.analysis.value("mixing_length_mm", 0.0);
   if (fixed_mm > 0) return fixed_mm * kMPerMm;
   return scene.analysis.value("mixing_length_over_h", kDefaultLengthOverH) * h_m;
-}
-
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
 
 }  // namespace
@@ -57,20 +53,17 @@ void MixingAnalysis::at_output(const sph::Simulation& sim) {
   mean_two_.push_back(by_id(v[1], local_two_));
 }
 
-void MixingAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result,
+void MixingAnalysis::finish(const sph::Simulation& sim, io::RunResult& result,
                             const std::string&) {
-  nlohmann::json one = nlohmann::json::array(), two = nlohmann::json::array();
+  result.curves = {t_s_, {}, {}};
   for (std::size_t k = 0; k < t_s_.size(); ++k) {
-    one.push_back(number_or_null(mean_one_[k]));
-    two.push_back(number_or_null(mean_two_[k]));
+    result.curves.volume_one.push_back(io::finite_or_none(mean_one_[k]));
+    result.curves.volume_two.push_back(io::finite_or_none(mean_two_[k]));
   }
-  result[io::result::kCurves] = {{io::result::kCurveTimesS, t_s_},
-                                 {io::result::kVolumeOne, one},
-                                 {io::result::kVolumeTwo, two}};
   std::size_t n_one = 0, n_two = 0;
   for (std::size_t s = 0; s < volumes_.one.size(); ++s)
     n_one += volumes_.one[s], n_two += volumes_.two[s];
-  result[io::result::kDiagnostics]["mixing"] = {
+  result.diagnostics["mixing"] = {
       {"length_m", length_m_},
       {"length_over_h", length_m_ / sim.constants().h_m},
       {"colours", 2},

@@ -12,7 +12,7 @@
 #include "solver/analysis/fluid_set.h"
 #include "solver/analysis/plane_sampling.h"
 #include "solver/analysis/section_picture.h"
-#include "solver/io/result_keys.h"
+#include "solver/io/run_result.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -179,11 +179,11 @@ SectionsAnalysis::SectionsAnalysis(const scene::Scene& scene, const sph::Simulat
                                    const FtleAnalysis* ftle)
     : z_mm_(scene.analysis.value("sections_z_mm", std::vector<double>{})), ftle_(ftle) {}
 
-void SectionsAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result,
+void SectionsAnalysis::finish(const sph::Simulation& sim, io::RunResult& result,
                               const std::string& out_dir) {
   nlohmann::json list = nlohmann::json::array();
   if (count_non_finite(sim.particles()) > 0) {
-    result[io::result::kDiagnostics]["sections"] = {{"skipped", "non-finite fluid particles"}};
+    result.diagnostics["sections"] = {{"skipped", "non-finite fluid particles"}};
     return;
   }
   const std::string dir = out_dir.empty() ? std::string() : out_dir + "/sections";
@@ -250,7 +250,7 @@ void SectionsAnalysis::finish(const sph::Simulation& sim, nlohmann::json& result
     }
     list.push_back(entry);
   }
-  result[io::result::kDiagnostics]["sections"] = list;
+  result.diagnostics["sections"] = list;
 }
 
 }  // namespace twinmix::analysis

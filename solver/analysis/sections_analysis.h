@@ -15,7 +15,7 @@ class SectionsAnalysis : public Analysis {
   // ftle may be null (no FTLE in the sections then).
   SectionsAnalysis(const scene::Scene& scene, const sph::Simulation& sim, const FtleAnalysis* ftle);
   void at_output(const sph::Simulation&) override {}
-  void finish(const sph::Simulation& sim, nlohmann::json& result,
+  void finish(const sph::Simulation& sim, io::RunResult& result,
               const std::string& out_dir) override;
   nlohmann::json state() const override { return nlohmann::json::object(); }  // nothing kept
   void restore(const nlohmann::json&) override {}

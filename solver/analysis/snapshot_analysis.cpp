@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "solver/analysis/fluid_set.h"
-#include "solver/io/result_keys.h"
+#include "solver/io/run_result.h"
 
 namespace twinmix::analysis {
 namespace {
@@ -91,7 +91,7 @@ void SnapshotAnalysis::at_output(const sph::Simulation& sim) {
   }
 }
 
-void SnapshotAnalysis::finish(const sph::Simulation&, nlohmann::json& result,
+void SnapshotAnalysis::finish(const sph::Simulation&, io::RunResult& result,
                               const std::string& out_dir) {
   if (out_dir_.empty() && !out_dir.empty()) {
     for (const Pending& p : pending_) write(p.t_s, p.particles, p.fields, out_dir);
@@ -102,7 +102,7 @@ void SnapshotAnalysis::finish(const sph::Simulation&, nlohmann::json& result,
     info["xdmf"] = std::string(kDirectory) + "/" +
                    std::filesystem::path(series_->xdmf_path()).filename().string();
   }
-  result[io::result::kDiagnostics]["snapshots"] = info;
+  result.diagnostics["snapshots"] = info;
 }
 
 nlohmann::json SnapshotAnalysis::state() const {

@@ -22,7 +22,7 @@ class SnapshotAnalysis : public Analysis {
   SnapshotAnalysis(const scene::Scene& scene, const sph::Simulation& sim, std::string out_dir,
                    const MixingAnalysis* mixing, const FtleAnalysis* ftle);
   void at_output(const sph::Simulation& sim) override;
-  void finish(const sph::Simulation& sim, nlohmann::json& result,
+  void finish(const sph::Simulation& sim, io::RunResult& result,
               const std::string& out_dir) override;
   nlohmann::json state() const override;
   void restore(const nlohmann::json& state) override;

@@ -32,7 +32,7 @@ RunCheckpoints::RunCheckpoints(std::string path, double every_wall_s, const scen
       last_write_(std::chrono::steady_clock::now()) {}
 
 std::optional<std::size_t> RunCheckpoints::resume(sph::Simulation& sim, Analyses& analyses,
-                                                  json& warnings) {
+                                                  std::vector<std::string>& warnings) {
   if (path_.empty() || !std::filesystem::exists(path_)) return std::nullopt;
   io::Checkpoint c;
   auto ignored = [&](const std::string& why) {
@@ -69,7 +69,7 @@ std::optional<std::size_t> RunCheckpoints::resume(sph::Simulation& sim, Analyses
 }
 
 void RunCheckpoints::maybe_write(const sph::Simulation& sim, const Analyses& analyses,
-                                 std::size_t next_output, json& warnings) {
+                                 std::size_t next_output, std::vector<std::string>& warnings) {
   if (path_.empty() || every_wall_s_ <= 0) return;
   const auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_write_).count() < every_wall_s_) return;

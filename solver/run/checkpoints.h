@@ -28,12 +28,12 @@ class RunCheckpoints {
   // checkpoint that cannot be used (another scene or build, unreadable) is named in warnings and
   // the run starts from t = 0.
   std::optional<std::size_t> resume(sph::Simulation& sim, Analyses& analyses,
-                                    nlohmann::json& warnings);
+                                    std::vector<std::string>& warnings);
 
   // Writes a checkpoint when every_wall_s has passed since the start or the last write. A write
   // that fails (disk full) is named in warnings; the run goes on.
   void maybe_write(const sph::Simulation& sim, const Analyses& analyses, std::size_t next_output,
-                   nlohmann::json& warnings);
+                   std::vector<std::string>& warnings);
 
   // {"every_wall_s", "written", "resumed_from": {"t_s", "step", "written_at"} or null}
   nlohmann::json to_json() const;

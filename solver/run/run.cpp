@@ -8,7 +8,6 @@
 #include "solver/analysis/analysis.h"
 #include "solver/geometry/extruder.h"
 #include "solver/io/checkpoint.h"
-#include "solver/io/result_keys.h"
 #include "solver/run/checkpoints.h"
 #include "solver/run/provenance.h"
 #include "solver/run/stability.h"
@@ -50,14 +49,14 @@ sph::Setup build_setup(const scene::Scene& scene, const geometry::StartOptions& 
   return geometry::build_extruder(scene, start);
 }
 
-json run_scene(const scene::Scene& scene, const Options& options) {
+RunResult run_scene(const scene::Scene& scene, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  json result = {{io::result::kResultVersion, io::result::kVersion},
-                 {io::result::kScene, scene.resolved},
-                 {"started_at", utc_now()}};
+  RunResult result;
+  result.scene = scene.resolved;
+  result.started_at = utc_now();
   if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
   const std::string checkpoint_path =
       options.out_dir.empty() ? "" : options.out_dir + "/" + io::kCheckpointFile;
@@ -65,14 +64,12 @@ json run_scene(const scene::Scene& scene, const Options& options) {
     geometry::StartOptions start;
     if (!options.packing_cache_dir.empty()) start.packing_cache_dir = options.packing_cache_dir;
     sph::Setup setup = build_setup(scene, start);
-    result[io::result::kWarnings] = setup.warnings;
+    result.warnings = setup.warnings;
     sph::Simulation sim(scene, std::move(setup));
-    result[io::result::kParticles] = {{io::result::kFluid, sim.particles().n_fluid},
-                                      {io::result::kWall, sim.particles().n_wall()}};
-    result["constants"] = {{"h_m", sim.constants().h_m},
-                           {"sound_speed_m_s", sim.constants().c_m_s},
-                           {"max_speed_m_s", sim.constants().max_speed_m_s},
-                           {"viscosity_xi", sim.constants().viscosity.xi}};
+    result.particles = ParticleCounts{std::int64_t(sim.particles().n_fluid),
+                                      std::int64_t(sim.particles().n_wall())};
+    result.constants = SolverConstants{sim.constants().h_m, sim.constants().c_m_s,
+                                       sim.constants().max_speed_m_s, sim.constants().viscosity.xi};
     // The exact geometry decides what the wall particles flag as inside a solid (extruders).
     std::optional<geometry::ExtruderGeometry> extruder;
     ExactDepth exact_depth;
@@ -85,7 +82,7 @@ json run_scene(const scene::Scene& scene, const Options& options) {
     auto analyses = analysis::make_analyses(scene, sim, options.out_dir, exact_depth);
     RunCheckpoints checkpoints(checkpoint_path, options.checkpoint_every_s, scene);
     std::size_t next_output = 1;
-    if (auto resumed = checkpoints.resume(sim, analyses, result[io::result::kWarnings])) {
+    if (auto resumed = checkpoints.resume(sim, analyses, result.warnings)) {
       next_output = *resumed;
     } else {
       for (auto& a : analyses) a->at_output(sim);
@@ -117,35 +114,34 @@ json run_scene(const scene::Scene& scene, const Options& options) {
           options.on_progress({sim.time(), end_s, sim.steps(), wall, eta});
         }
       }
-      checkpoints.maybe_write(sim, analyses, next_output, result[io::result::kWarnings]);
+      checkpoints.maybe_write(sim, analyses, next_output, result.warnings);
     }
     for (auto& a : analyses) a->finish(sim, result, options.out_dir);
-    result[io::result::kStatus] = instability ? io::result::Status::Unstable : io::result::Status::Completed;
+    result.status = instability ? result::Status::Unstable : result::Status::Completed;
     if (instability) {
-      result["instability"] = instability->to_json();
-      result[io::result::kError] = "unstable at t = " + std::to_string(instability->t_s) + " s, step " +
-                        std::to_string(instability->step) + ", particle " +
-                        std::to_string(instability->particle) + ": " + instability->what;
+      result.instability = instability->to_json();
+      result.error = "unstable at t = " + std::to_string(instability->t_s) + " s, step " +
+                     std::to_string(instability->step) + ", particle " +
+                     std::to_string(instability->particle) + ": " + instability->what;
     }
-    result[io::result::kSteps] = sim.steps();
-    result[io::result::kTimeS] = sim.time();
-    result["checkpoints"] = checkpoints.to_json();
+    result.steps = std::int64_t(sim.steps());
+    result.time_s = sim.time();
+    result.checkpoints = checkpoints.to_json();
   } catch (const std::exception& e) {
-    result[io::result::kStatus] = io::result::Status::Failed;
-    result[io::result::kError] = e.what();
+    result.status = result::Status::Failed;
+    result.error = e.what();
   }
-  result[io::result::kWallSeconds] = elapsed();
-  result["finished_at"] = utc_now();
-  json provenance = process_provenance();
-  provenance["started_at"] = result["started_at"];
-  provenance["finished_at"] = result["finished_at"];
-  provenance["wall_seconds"] = result[io::result::kWallSeconds];
-  provenance["command"] = options.command;
-  result[io::result::kProvenance] = provenance;
+  result.wall_seconds = elapsed();
+  result.finished_at = utc_now();
+  result.provenance = process_provenance();
+  result.provenance["started_at"] = result.started_at;
+  result.provenance["finished_at"] = result.finished_at;
+  result.provenance["wall_seconds"] = result.wall_seconds;
+  result.provenance["command"] = options.command;
   if (!options.out_dir.empty()) {
-    write_atomically(options.out_dir + "/result.json", result.dump(1));
+    write_atomically(options.out_dir + "/result.json", nlohmann::json(result).dump(1));
     // A finished run needs no checkpoint; a failed one keeps it, so that a retry resumes.
-    if (result[io::result::kStatus] != io::result::Status::Failed) std::filesystem::remove(checkpoint_path);
+    if (result.status != result::Status::Failed) std::filesystem::remove(checkpoint_path);
   }
   return result;
 }

@@ -2,6 +2,8 @@
 // scene asks for, and report. `twinmix run` is a thin wrapper around run_scene().
 #pragma once
 
+#include "solver/run/result.h"
+
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -42,11 +44,9 @@ struct Options {
 
 
 
-// Runs the scene to its end time. The returned result.json object holds: "scene" (resolved),
-// "status" (completed | failed | unstable), "error" (when not completed), "particles"
-// {"fluid", "wall"}, "steps", "time_s", "wall_seconds", "curves", "diagnostics",
-// "error_indicators", "warnings", "checkpoints" {"every_wall_s", "written", "resumed_from"}.
-// Provenance is added by the caller.
-nlohmann::json run_scene(const scene::Scene& scene, const Options& options);
+// Runs the scene to its end time and returns its result (solver/run/result.h), which it also
+// writes to options.out_dir/result.json. A run that fails is a result with status failed and
+// the reason, never an exception.
+RunResult run_scene(const scene::Scene& scene, const Options& options);
 
 }  // namespace twinmix::run

@@ -55,9 +55,9 @@ json run(const scene::Scene& sc, const std::string& out_dir, std::vector<double>
     while (sim.time() < t) sim.step(t);
     for (auto& a : analyses) a->at_output(sim);
   }
-  json result;
+  twinmix::io::RunResult result;
   for (auto& a : analyses) a->finish(sim, result, out_dir);
-  return result;
+  return result;  // as result.json has it
 }
 
 }  // namespace

@@ -61,9 +61,9 @@ sph::Setup fluid_at(const std::vector<Eigen::Vector3d>& points) {
 
 json clearances_of(analysis::ClearanceAnalysis& a, const sph::Simulation& sim) {
   a.at_output(sim);
-  json result;
+  io::RunResult result;
   a.finish(sim, result, "");
-  return result["diagnostics"]["clearances"];
+  return result.diagnostics["clearances"];
 }
 
 TEST(Clearances, ATipLandAnIntermeshAndAChannelParticleAreToldApart) {

@@ -34,10 +34,11 @@ TEST(ProgressLine, ReadsTheContractAndIgnoresEverythingElse) {
 TEST(ResultFile, ReadsTheContract) {
   const ResultRead read = parse_result(testing::awkward_result());
   ASSERT_TRUE(read.result) << read.error;
-  EXPECT_EQ(read.result->status, RunStatus::Completed);
-  EXPECT_EQ(read.result->t_s.size(), 5u);
-  EXPECT_FALSE(read.result->mixing.at("two")[2].has_value());  // null
-  EXPECT_EQ(read.result->particles_wall, 600);
+  EXPECT_EQ(read.result->status, run::result::Status::Completed);
+  EXPECT_EQ(read.result->curves.t_s.size(), 5u);
+  EXPECT_FALSE(read.result->curves.volume_two[2].has_value());  // null
+  ASSERT_TRUE(read.result->particles);
+  EXPECT_EQ(read.result->particles->wall, 600);
   EXPECT_EQ(read.result->provenance["host"], "fake-host");
 }
 
@@ -60,7 +61,7 @@ TEST(ResultFile, MalformedResultsAreErrorsNotCrashes) {
   r = testing::awkward_result();
   r["curves"] = {{"t_s", {0, 1}}};
   ASSERT_TRUE(parse_result(r).result);
-  EXPECT_TRUE(parse_result(r).result->mixing.empty());
+  EXPECT_TRUE(parse_result(r).result->curves.volume_one.empty());
   r.erase("curves");
   EXPECT_TRUE(parse_result(r).result);
   // Another version of the file is refused with both versions named; this one is read.

@@ -43,10 +43,10 @@ void complete_all(Store& store, const RunResult& result) {
 
 RunResult result_with_curve(std::vector<double> t, std::vector<std::optional<double>> m) {
   RunResult r;
-  r.status = RunStatus::Completed;
-  r.t_s = std::move(t);
-  r.mixing["one"] = m;
-  r.mixing["two"] = std::move(m);
+  r.status = run::result::Status::Completed;
+  r.curves.t_s = std::move(t);
+  r.curves.volume_one = m;
+  r.curves.volume_two = std::move(m);
   return r;
 }
 
@@ -169,10 +169,11 @@ TEST(Store, CurvesAreStoredBitForBit) {
   const auto curves = store.curves(claim->run_id);
   ASSERT_EQ(curves.size(), 2u);
   for (const auto& [volume, curve] : curves) {
-    const auto& expected = read.result->mixing.at(volume);
+    const auto& expected =
+        volume == "one" ? read.result->curves.volume_one : read.result->curves.volume_two;
     ASSERT_EQ(curve.m.size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) {
-      EXPECT_EQ(std::memcmp(&curve.t_s[i], &read.result->t_s[i], sizeof(double)), 0);
+      EXPECT_EQ(std::memcmp(&curve.t_s[i], &read.result->curves.t_s[i], sizeof(double)), 0);
       ASSERT_EQ(curve.m[i].has_value(), expected[i].has_value());
       if (expected[i]) {
         EXPECT_EQ(std::memcmp(&*curve.m[i], &*expected[i], sizeof(double)), 0);

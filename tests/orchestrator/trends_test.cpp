@@ -117,13 +117,13 @@ RunResult result(const Shape& one, const Shape& two, double t_end,
                  json diagnostics = json::object(), double length_mm = 2.25,
                  double density_deviation = 0.005) {
   RunResult r;
-  r.status = RunStatus::Completed;
-  r.mixing["one"] = sampled(one, t_end, r.t_s);
-  r.mixing["two"] = sampled(two, t_end, r.t_s);
+  r.status = run::result::Status::Completed;
+  r.curves.volume_one = sampled(one, t_end, r.curves.t_s);
+  r.curves.volume_two = sampled(two, t_end, r.curves.t_s);
   r.diagnostics = std::move(diagnostics);
   r.diagnostics["mixing"]["length_m"] = length_mm * 1e-3;
-  r.metrics = {{"error_indicators.max_density_deviation", density_deviation},
-               {"error_indicators.max_particles_inside_solid", 3}};
+  r.error_indicators = {{"max_density_deviation", density_deviation},
+                        {"max_particles_inside_solid", 3}};
   r.wall_seconds = 1;
   return r;
 }
@@ -567,7 +567,7 @@ TEST(Trends, ConvergenceGainDifferenceLeavesOutTheInitialOffset) {
   run_study(store, "convergence", "smoke", [](const json& scene) {
     const double offset = (scene["resolution"]["dp_mm"].get<double>() - 1.5) * 0.1;
     RunResult r = result(0, 0, 1);
-    r.mixing["one"] = sampled(ramp(0.1 + offset, 0.6 + offset, 1), 1, r.t_s);
+    r.curves.volume_one = sampled(ramp(0.1 + offset, 0.6 + offset, 1), 1, r.curves.t_s);
     return r;
   });
   const json c = evaluate_convergence(store, "smoke");
