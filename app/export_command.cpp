@@ -11,8 +11,9 @@ int export_command(const Args& args) {
   namespace orc = twinmix::orchestrator;
   const std::string db = flag_value(args, "--db", "");
   const std::string study_id = flag_value(args, "--study", "");
-  const std::string format = flag_value(args, "--format", "csv");
-  if (db.empty() || study_id.empty() || (format != "csv" && format != "json")) {
+  const std::optional<orc::ExportFormat> format =
+      orc::parse_export_format(flag_value(args, "--format", "csv"));
+  if (db.empty() || study_id.empty() || !format) {
     std::cerr << "usage: twinmix export --db FILE --study ID|NAME --format csv|json\n";
     return 2;
   }
@@ -22,8 +23,7 @@ int export_command(const Args& args) {
     std::cerr << "twinmix export: no study " << study_id << " in " << db << "\n";
     return 1;
   }
-  std::cout << orc::export_study(
-      store, *study, format == "csv" ? orc::ExportFormat::Csv : orc::ExportFormat::Json);
+  std::cout << orc::export_study(store, *study, *format);
   return 0;
 }
 

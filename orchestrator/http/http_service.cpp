@@ -12,6 +12,7 @@
 #include "orchestrator/http/http_json.h"
 #include "orchestrator/http/http_security.h"
 #include "orchestrator/http/http_static.h"
+#include "orchestrator/store/study_export.h"
 #include "orchestrator/study/study.h"
 #include "solver/run/scene_picture.h"
 #include "solver/scene/json_text.h"
@@ -402,13 +403,13 @@ void HttpService::section_picture(const Request& req, Response& res) {
 
 void HttpService::curves(const Request& req, Response& res) {
   const std::string id = req.matches[1];
-  const std::string format = req.has_param("format") ? req.get_param_value("format") : "json";
-  if (format != "json" && format != "csv")
-    return send_error(res, 400, "format must be json or csv");
+  const std::optional<ExportFormat> format =
+      parse_export_format(req.has_param("format") ? req.get_param_value("format") : "json");
+  if (!format) return send_error(res, 400, "format must be json or csv");
   if (!is_hex_id(id) || !reader().run(id))
     return send_error(res, 404, "no run " + id.substr(0, kMaxIdLength));
   const auto curves = reader().curves(id);
-  if (format == "csv") {
+  if (format == ExportFormat::Csv) {
     res.status = 200;
     return res.set_content(curves_csv(curves), "text/csv; charset=utf-8");
   }

@@ -90,7 +90,9 @@ std::string dry_run_table(const ExpandedStudy& study, const std::vector<CostEsti
     if (!c.error.empty()) out << "      (no estimate: " << c.error << ")\n";
     if (!counted.insert(p.run_id).second) continue;
     total += c.core_seconds;
-    if (state != "completed" && state != "unstable") to_run += c.core_seconds;
+    const bool has_result = it != stored.end() && (it->second == RunStatus::Completed ||
+                                                   it->second == RunStatus::Unstable);
+    if (!has_result) to_run += c.core_seconds;
   }
   out << "estimated cost: " << general(total) << " core-s in all, " << general(to_run)
       << " core-s still to run (measured model, docs/performance.md: steps x (fluid x "

@@ -125,20 +125,21 @@ CancelOutcome Store::cancel_study(const std::string& study_id) {
       "AND NOT EXISTS (SELECT 1 FROM study_runs o JOIN studies st ON st.study_id = o.study_id "
       "WHERE o.run_id = r.run_id AND o.study_id <> ?1 AND st.cancelled_at IS NULL)");
   s.bind(1, study_id);
-  std::vector<std::tuple<std::string, std::string, int>> runs;
-  while (s.step()) runs.emplace_back(s.text(0), s.text(1), int(s.integer(2)));
-  for (const auto& [run_id, status, attempt] : runs) {
+  std::vector<std::tuple<std::string, bool, int>> runs;  // run id, running, attempt
+  while (s.step())
+    runs.emplace_back(s.text(0), parse_run_status(s.text(1)) == RunStatus::Running, int(s.integer(2)));
+  for (const auto& [run_id, running, attempt] : runs) {
     auto u = db_->prepare(
         "UPDATE runs SET status = 'cancelled', finished_at = ?, "
         "updated_at = ? WHERE run_id = ?");
     u.bind(1, now).bind(2, now).bind(3, run_id).run();
-    if (status == "running") {
+    if (running) {
       out.cancelled_running.emplace_back(run_id, attempt);
     } else {
       ++out.cancelled_queued;
     }
     insert_event("cancelled", "cancelled with its study", study_id, run_id,
-                 status == "running" ? std::optional<int>(attempt) : std::nullopt, nullptr);
+                 running ? std::optional<int>(attempt) : std::nullopt, nullptr);
   }
   insert_event("study_cancelled", std::to_string(runs.size()) + " unfinished runs cancelled",
                study_id, std::nullopt, std::nullopt, nullptr);

@@ -121,6 +121,12 @@ std::string json_export(const StoreReader& store, const StudyRecord& study) {
 
 }  // namespace
 
+std::optional<ExportFormat> parse_export_format(const std::string& word) {
+  if (word == "csv") return ExportFormat::Csv;
+  if (word == "json") return ExportFormat::Json;
+  return std::nullopt;
+}
+
 std::string export_study(const StoreReader& store, const StudyRecord& study, ExportFormat format) {
   return format == ExportFormat::Csv ? csv(store, study) : json_export(store, study);
 }

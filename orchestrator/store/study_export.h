@@ -3,6 +3,7 @@
 // curves, metrics and provenance). Numbers are written so that they read back to the same double.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "orchestrator/store/store.h"
@@ -10,6 +11,9 @@
 namespace twinmix::orchestrator {
 
 enum class ExportFormat { Csv, Json };
+
+// "csv" or "json" (the CLI's --format, the API's ?format=), or nullopt.
+std::optional<ExportFormat> parse_export_format(const std::string& word);
 
 std::string export_study(const StoreReader& store, const StudyRecord& study, ExportFormat format);
 
