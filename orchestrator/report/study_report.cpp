@@ -110,17 +110,17 @@ std::string summary_table(const StoreReader& store, const StudyRecord& study) {
   for (const auto& row : store.study_runs(study.study_id)) {
     const RunRecord& r = row.run;
     const auto figures = store.mixing_figures(r.run_id);
-    auto figure = [&](const char* volume, auto field) {
-      const auto it = figures.find(volume);
+    auto figure = [&](Volume volume, auto field) {
+      const auto it = figures.find(word(volume));
       if (it == figures.end() || !(it->second.*field)) return std::string("-");
       return fixed(*(it->second.*field), 3);
     };
     out << pad(std::to_string(row.point), 6) << pad(r.run_id.substr(0, kShortId), kShortId + 2)
         << pad(to_string(r.status), 11) << pad(std::to_string(r.attempt), 6)
         << pad(r.wall_seconds ? fixed(*r.wall_seconds, 1) : "-", 9)
-        << pad(figure("one", &MixingFigures::final_m), 9)
-        << pad(figure("two", &MixingFigures::final_m), 9)
-        << pad(figure("one", &MixingFigures::t_m08_s), 11) << describe_parameters(row.parameters)
+        << pad(figure(Volume::One, &MixingFigures::final_m), 9)
+        << pad(figure(Volume::Two, &MixingFigures::final_m), 9)
+        << pad(figure(Volume::One, &MixingFigures::t_m08_s), 11) << describe_parameters(row.parameters)
         << "\n";
     if (!r.error.empty() && r.status != RunStatus::Completed) out << "      " << r.error << "\n";
   }

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "orchestrator/store/result_file.h"
+#include "orchestrator/store/volume.h"
 #include "orchestrator/store/run_status.h"
 #include "orchestrator/store/sqlite.h"
 #include "orchestrator/study/study.h"

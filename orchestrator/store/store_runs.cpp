@@ -265,10 +265,10 @@ bool Store::import_result(const std::string& run_id, int attempt, const RunResul
   }
   auto c = db_->prepare("INSERT INTO curves (run_id, volume, idx, t_s, m) VALUES (?, ?, ?, ?, ?)");
   for (const auto& [volume, series] :
-       {std::pair{"one", &r.curves.volume_one}, std::pair{"two", &r.curves.volume_two}}) {
+       {std::pair{Volume::One, &r.curves.volume_one}, std::pair{Volume::Two, &r.curves.volume_two}}) {
     for (std::size_t i = 0; i < series->size(); ++i) {
       c.reset();
-      c.bind(1, run_id).bind(2, volume).bind(3, i).bind(4, r.curves.t_s[i]).bind(5, (*series)[i]).run();
+      c.bind(1, run_id).bind(2, word(volume)).bind(3, i).bind(4, r.curves.t_s[i]).bind(5, (*series)[i]).run();
     }
   }
   auto m = db_->prepare("INSERT OR REPLACE INTO metrics (run_id, name, value) VALUES (?, ?, ?)");

@@ -39,14 +39,13 @@ json mixing_json(const std::map<std::string, MixingFigures>& figures) {
   return out;
 }
 
-constexpr const char* kVolumes[] = {"one", "two"};
-
 std::string csv(const StoreReader& store, const StudyRecord& study) {
   std::ostringstream out;
   out << "point,run_id";
   for (const auto& name : study.parameter_names) out << "," << csv_field(name);
   out << ",status,attempt,particles_fluid,particles_wall,steps,time_s,wall_seconds";
-  for (const char* v : kVolumes) {
+  for (Volume volume : kVolumes) {
+    const std::string v = word(volume);
     out << ",final_m_" << v << ",t_m08_" << v << "_s,t_m09_" << v << "_s";
   }
   out << ",error\n";
@@ -62,8 +61,8 @@ std::string csv(const StoreReader& store, const StudyRecord& study) {
         << "," << csv_value(optional_json(r.time_s)) << ","
         << csv_value(optional_json(r.wall_seconds));
     const auto figures = store.mixing_figures(r.run_id);
-    for (const char* v : kVolumes) {
-      const auto it = figures.find(v);
+    for (Volume v : kVolumes) {
+      const auto it = figures.find(word(v));
       const MixingFigures f = it == figures.end() ? MixingFigures{} : it->second;
       out << "," << csv_value(optional_json(f.final_m)) << ","
           << csv_value(optional_json(f.t_m08_s)) << "," << csv_value(optional_json(f.t_m09_s));

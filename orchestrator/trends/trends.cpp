@@ -148,7 +148,7 @@ json convergence_table(const trends::StudyData& study, const std::string& tier) 
                 {"wall_seconds", run.wall_seconds ? json(*run.wall_seconds) : json(nullptr)},
                 {"particles", run.particles ? json(*run.particles) : json(nullptr)}};
     std::size_t compared = 0;
-    for (const std::string volume : {"one", "two"}) {
+    for (Volume volume : kVolumes) {
       const Curve* mine = trends::curve_of(run, volume);
       const Curve* ref = finest ? trends::curve_of(*finest, volume) : nullptr;
       Difference of_m, of_gain;
@@ -156,9 +156,9 @@ json convergence_table(const trends::StudyData& study, const std::string& tier) 
         of_m = largest_difference(*mine, *ref, false);
         of_gain = largest_difference(*mine, *ref, true);
       }
-      if (volume == "one") compared = of_m.samples;
-      row["max_abs_diff_" + volume] = of_m.largest ? json(*of_m.largest) : json(nullptr);
-      row["max_abs_gain_diff_" + volume] =
+      if (volume == Volume::One) compared = of_m.samples;
+      row["max_abs_diff_" + word(volume)] = of_m.largest ? json(*of_m.largest) : json(nullptr);
+      row["max_abs_gain_diff_" + word(volume)] =
           of_gain.largest ? json(*of_gain.largest) : json(nullptr);
     }
     row["samples"] = compared;

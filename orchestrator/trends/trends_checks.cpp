@@ -55,12 +55,12 @@ Lookup lookup(const Studies& studies, const std::string& name, const std::string
   return out;
 }
 
-std::optional<double> rate(const RunData& run, const std::string& volume) {
+std::optional<double> rate(const RunData& run, Volume volume) {
   const Curve* c = curve_of(run, volume);
   return c ? fitted_rate(*c) : std::nullopt;
 }
 
-std::optional<double> gain_at(const RunData& run, const std::string& volume, double t_s) {
+std::optional<double> gain_at(const RunData& run, Volume volume, double t_s) {
   const Curve* c = curve_of(run, volume);
   if (!c) return std::nullopt;
   const auto m0 = initial_m(*c), m = m_at(*c, t_s);
@@ -68,7 +68,7 @@ std::optional<double> gain_at(const RunData& run, const std::string& volume, dou
   return *m - *m0;
 }
 
-std::optional<double> final_gain(const RunData& run, const std::string& volume) {
+std::optional<double> final_gain(const RunData& run, Volume volume) {
   const Curve* c = curve_of(run, volume);
   if (!c) return std::nullopt;
   const auto m0 = initial_m(*c), m1 = final_m(*c);
@@ -77,12 +77,12 @@ std::optional<double> final_gain(const RunData& run, const std::string& volume) 
 }
 
 std::optional<double> end_time(const RunData& run) {
-  const Curve* c = curve_of(run, "one");
+  const Curve* c = curve_of(run, Volume::One);
   return c ? final_t_s(*c) : std::nullopt;
 }
 
-std::optional<double> time_to(const RunData& run, const std::string& volume, double level) {
-  const auto it = run.figures.find(volume);
+std::optional<double> time_to(const RunData& run, Volume volume, double level) {
+  const auto it = run.figures.find(word(volume));
   if (it == run.figures.end()) return std::nullopt;
   return level >= 0.85 ? it->second.t_m09_s : it->second.t_m08_s;
 }
@@ -91,7 +91,7 @@ std::optional<double> time_to(const RunData& run, const std::string& volume, dou
 Rates rates_of(const std::vector<const RunData*>& runs) {
   Rates r;
   for (const RunData* run : runs) {
-    const Curve *c1 = curve_of(*run, "one"), *c2 = curve_of(*run, "two");
+    const Curve *c1 = curve_of(*run, Volume::One), *c2 = curve_of(*run, Volume::Two);
     const std::string name = "run " + run->run_id.substr(0, 12);
     if (!c1 || !c2 || !initial_m(*c1) || !initial_m(*c2)) {
       r.missing = name + " has no <M>(t) curves";

@@ -42,11 +42,11 @@ struct Lookup {
 Lookup lookup(const Studies& studies, const std::string& name, const std::string& path,
               const std::vector<nlohmann::json>& values);
 
-std::optional<double> rate(const RunData& run, const std::string& volume);        // fitted_rate
-std::optional<double> final_gain(const RunData& run, const std::string& volume);  // M(end) - M(0)
-std::optional<double> gain_at(const RunData& run, const std::string& volume, double t_s);
+std::optional<double> rate(const RunData& run, Volume volume);        // fitted_rate
+std::optional<double> final_gain(const RunData& run, Volume volume);  // M(end) - M(0)
+std::optional<double> gain_at(const RunData& run, Volume volume, double t_s);
 std::optional<double> end_time(const RunData& run);
-std::optional<double> time_to(const RunData& run, const std::string& volume, double level);
+std::optional<double> time_to(const RunData& run, Volume volume, double level);
 
 // Fitted rates of both volumes for each run. `missing`: a run has no curves (not run);
 // `saturated`: a curve passes the rate's ceiling before its second sample (inconclusive).

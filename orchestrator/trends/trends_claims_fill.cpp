@@ -18,7 +18,6 @@ const std::vector<json> kPartialScrewFills = {0.25, 0.5, 0.75};
 // Figure 15a: the 25 % fill is faster "earlier on", the 75 % fill "after about 15 s".
 constexpr double kEarly_s = 10, kLateFrom_s = 15;
 
-std::string label(const std::string& volume) { return volume == "one" ? "V1" : "V2"; }
 
 struct FillRates {
   Rates rates;
@@ -45,15 +44,15 @@ Outcome partial_fills_faster_than_full(const Studies& s) {
   constexpr double kMuchFaster = 1.5;
   Outcome out;
   bool holds = true;
-  for (const std::string v : {"one", "two"}) {
-    const std::vector<double>& k = v == "one" ? f.rates.one : f.rates.two;
+  for (Volume v : kVolumes) {
+    const std::vector<double>& k = v == Volume::One ? f.rates.one : f.rates.two;
     std::vector<double> ratios;
     for (std::size_t i = 0; i + 1 < k.size(); ++i) {
       ratios.push_back(k.back() > 0 ? k[i] / k.back() : 0.0);
       holds = holds && k.back() > 0 && ratios.back() >= kMuchFaster;
     }
-    out.measured["rate_" + v + "_1_s"] = keyed(kScrewFills, k);
-    out.measured["ratio_to_full_" + v] = keyed(kPartialScrewFills, ratios);
+    out.measured["rate_" + word(v) + "_1_s"] = keyed(kScrewFills, k);
+    out.measured["ratio_to_full_" + word(v)] = keyed(kPartialScrewFills, ratios);
     out.summary += std::string(out.summary.empty() ? "" : "; ") +
                    series(label(v) + " k / full", kPartialScrewFills, ratios);
   }
@@ -78,12 +77,12 @@ Outcome fill25_early_fill75_late(const Studies& s) {
   const Lookup l = lookup(s, "fig15", "fluid.fill_fraction", {0.25, 0.75});
   if (!l.ok()) return with_verdict(Verdict::NotRun, l.missing);
   const RunData &q25 = *l.runs[0], &q75 = *l.runs[1];
-  const auto g25 = gain_at(q25, "one", kEarly_s), g75 = gain_at(q75, "one", kEarly_s);
+  const auto g25 = gain_at(q25, Volume::One, kEarly_s), g75 = gain_at(q75, Volume::One, kEarly_s);
   const auto t_end = end_time(q25);
   std::optional<double> s25, s75;
-  if (t_end && curve_of(q25, "one") && curve_of(q75, "one")) {
-    s25 = slope_between(*curve_of(q25, "one"), kLateFrom_s, *t_end);
-    s75 = slope_between(*curve_of(q75, "one"), kLateFrom_s, *t_end);
+  if (t_end && curve_of(q25, Volume::One) && curve_of(q75, Volume::One)) {
+    s25 = slope_between(*curve_of(q25, Volume::One), kLateFrom_s, *t_end);
+    s75 = slope_between(*curve_of(q75, Volume::One), kLateFrom_s, *t_end);
   }
   Outcome out;
   out.measured = {{"gain_10s_25", num(g25)}, {"gain_10s_75", num(g75)},
@@ -121,7 +120,7 @@ Outcome screw_partial_axial_3x(const Studies& s) {
   return out;
 }
 
-Outcome kneading_fill_time_ratio(const Studies& s, const std::string& volume, double fill,
+Outcome kneading_fill_time_ratio(const Studies& s, Volume volume, double fill,
                                  double lo, double hi) {
   const Lookup l = lookup(s, "fig17", "fluid.fill_fraction", {fill, 1.0});
   if (!l.ok()) return with_verdict(Verdict::NotRun, l.missing);
@@ -221,7 +220,7 @@ std::optional<double> kneading_fill(const RunData& run) {
 Outcome reversed_block_halves_t08(const Studies& s) {
   const HandedRuns h = handed_runs(s);
   if (!h.missing.empty()) return with_verdict(Verdict::NotRun, h.missing);
-  const auto tf = time_to(*h.forward, "one", 0.8), tr = time_to(*h.reversed, "one", 0.8);
+  const auto tf = time_to(*h.forward, Volume::One, 0.8), tr = time_to(*h.reversed, Volume::One, 0.8);
   Outcome out;
   out.measured = {{"t08_forward_s", num(tf)}, {"t08_reversed_s", num(tr)}};
   out.summary = "t(0.8) V1: -30 " + fmt(tr) + " s vs +30 " + fmt(tf) + " s";

@@ -25,7 +25,6 @@ const std::vector<json> kElements = {scene::Element::Screw, scene::Element::Knea
 const std::vector<json> kLeads_mm = {37.5, 50, 75};
 const std::vector<json> kGaps_mm = {1.0, 1.5, 3.0};
 
-std::string label(const std::string& volume) { return volume == "one" ? "V1" : "V2"; }
 
 void append(std::string& text, const std::string& part) {
   text += (text.empty() ? "" : "; ") + part;
@@ -79,10 +78,11 @@ Outcome kneading_faster_than_screws(const Studies& s) {
   if (!r.ok()) return r.failure();
   Outcome out;
   bool holds = true;
-  for (const std::string v : {"one", "two"}) {
-    const double ks = (v == "one" ? r.one : r.two)[0], kk = (v == "one" ? r.one : r.two)[1];
-    out.measured["screw_rate_" + v + "_1_s"] = ks;
-    out.measured["kneading_rate_" + v + "_1_s"] = kk;
+  for (Volume v : kVolumes) {
+    const auto& k = v == Volume::One ? r.one : r.two;
+    const double ks = k[0], kk = k[1];
+    out.measured["screw_rate_" + word(v) + "_1_s"] = ks;
+    out.measured["kneading_rate_" + word(v) + "_1_s"] = kk;
     append(out.summary, label(v) + " k kneading " + fmt(kk) + " vs screw " + fmt(ks) + " 1/s");
     holds = holds && kk >= 3.0 * std::max(ks, 0.0) && kk > 0;
   }
@@ -99,13 +99,13 @@ Outcome screws_below_011(const Studies& s) {
   constexpr double kBound = 0.11 + 0.03;
   Outcome out;
   bool above = false, decided = true;
-  for (const std::string v : {"one", "two"}) {
+  for (Volume v : kVolumes) {
     const Curve& c = *curve_of(screw, v);
     const auto now = final_m(c);
     std::optional<double> at60 = *t_end >= kPaperEnd_s ? m_at(c, kPaperEnd_s) : std::nullopt;
     if (!at60 && *t_end >= kScrewLinearFrom_s) at60 = extrapolate_m(c, kPaperEnd_s);
-    out.measured["m_end_" + v] = num(now);
-    out.measured["m_60s_" + v] = num(at60);
+    out.measured["m_end_" + word(v)] = num(now);
+    out.measured["m_60s_" + word(v)] = num(at60);
     append(out.summary,
            label(v) + " <M>(" + fmt(*t_end) + " s) " + fmt(now) + ", at 60 s " + fmt(at60));
     if (now && *now > kBound) above = true;
@@ -134,13 +134,13 @@ Outcome kneading_reach_09(const Studies& s) {
   constexpr double kLevel = 0.9 - 0.1;
   Outcome out;
   bool decided = true, holds = true;
-  const std::pair<std::string, double> checks[] = {{"two", kKneadingAxialSaturation_s},
-                                                   {"one", kPaperEnd_s}};
+  const std::pair<Volume, double> checks[] = {{Volume::Two, kKneadingAxialSaturation_s},
+                                              {Volume::One, kPaperEnd_s}};
   for (const auto& [v, t] : checks) {
     const Curve& c = *curve_of(knead, v);
     const auto at = m_at(c, std::min(t, *t_end));
-    out.measured["m_" + v] = num(at);
-    out.measured["t_" + v + "_s"] = std::min(t, *t_end);
+    out.measured["m_" + word(v)] = num(at);
+    out.measured["t_" + word(v) + "_s"] = std::min(t, *t_end);
     append(out.summary, label(v) + " <M>(" + fmt(std::min(t, *t_end)) + " s) " + fmt(at));
     if (!at) return with_verdict(Verdict::NotRun, "no <M>(t) curves");
     if (*at >= kLevel) continue;
@@ -186,8 +186,8 @@ Outcome combined_cross_faster(const Studies& s) {
 Outcome combined_v2_lower_early(const Studies& s) {
   const Lookup l = lookup(s, "fig05", "geometry.element", {scene::Element::Combined});
   if (!l.ok()) return with_verdict(Verdict::NotRun, l.missing);
-  const auto g1 = gain_at(*l.runs[0], "one", kCombinedEarly_s);
-  const auto g2 = gain_at(*l.runs[0], "two", kCombinedEarly_s);
+  const auto g1 = gain_at(*l.runs[0], Volume::One, kCombinedEarly_s);
+  const auto g2 = gain_at(*l.runs[0], Volume::Two, kCombinedEarly_s);
   Outcome out;
   out.measured = {{"gain_5s_one", num(g1)}, {"gain_5s_two", num(g2)}};
   out.summary = "gain at 5 s: V1 " + fmt(g1) + ", V2 " + fmt(g2);
@@ -282,10 +282,11 @@ Outcome gap_effect_larger_for_screws(const Studies& s) {
   if (knead.failure) return *knead.failure;
   Outcome out;
   Verdict verdict = Verdict::Holds;
-  for (const std::string v : {"one", "two"}) {
-    const double rs = v == "one" ? screw.one : screw.two, rk = v == "one" ? knead.one : knead.two;
-    out.measured["screw_relative_change_" + v] = rs;
-    out.measured["kneading_relative_change_" + v] = rk;
+  for (Volume v : kVolumes) {
+    const double rs = v == Volume::One ? screw.one : screw.two;
+    const double rk = v == Volume::One ? knead.one : knead.two;
+    out.measured["screw_relative_change_" + word(v)] = rs;
+    out.measured["kneading_relative_change_" + word(v)] = rk;
     append(out.summary, label(v) + " screw " + fmt(rs) + " vs kneading " + fmt(rk));
     verdict = worse(verdict, ordered(rs, rk, kRelativeChangeSlack));
   }
@@ -333,7 +334,7 @@ LinearSlopes screw_slopes(const Studies& s) {
   }
   const double mid = (kScrewLinearFrom_s + *t_end) / 2;
   for (int k = 0; k < 2; ++k) {
-    const Curve& c = *curve_of(*l.runs[0], k == 0 ? "one" : "two");
+    const Curve& c = *curve_of(*l.runs[0], kVolumes[k]);
     out.whole[k] = slope_between(c, kScrewLinearFrom_s, *t_end);
     out.first[k] = slope_between(c, kScrewLinearFrom_s, mid);
     out.second[k] = slope_between(c, mid, *t_end);
@@ -350,9 +351,9 @@ Outcome screws_linear_after_10s(const Studies& s) {
   Outcome out;
   bool holds = true;
   for (int k = 0; k < 2; ++k) {
-    const std::string v = k == 0 ? "one" : "two";
-    out.measured["slope_first_half_" + v + "_1_s"] = num(sl.first[k]);
-    out.measured["slope_second_half_" + v + "_1_s"] = num(sl.second[k]);
+    const Volume v = kVolumes[k];
+    out.measured["slope_first_half_" + word(v) + "_1_s"] = num(sl.first[k]);
+    out.measured["slope_second_half_" + word(v) + "_1_s"] = num(sl.second[k]);
     append(out.summary, label(v) + " slope " + fmt(sl.first[k]) + " then " + fmt(sl.second[k]) +
                             " 1/s");
     if (!sl.first[k] || !sl.second[k]) {

@@ -183,8 +183,8 @@ std::optional<double> slope_between(const Curve& curve, double from_s, double to
   return (n * stm - st * sm) / det;
 }
 
-const Curve* curve_of(const RunData& run, const std::string& volume) {
-  const auto it = run.curves.find(volume);
+const Curve* curve_of(const RunData& run, Volume volume) {
+  const auto it = run.curves.find(word(volume));
   return it == run.curves.end() ? nullptr : &it->second;
 }
 

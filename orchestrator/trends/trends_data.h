@@ -20,8 +20,8 @@ struct RunData {
   std::string error;
   std::optional<double> wall_seconds;
   std::optional<std::int64_t> particles;  // fluid + wall
-  std::map<std::string, Curve> curves;    // "one", "two"
-  std::map<std::string, MixingFigures> figures;
+  std::map<std::string, Curve> curves;    // by word(Volume)
+  std::map<std::string, MixingFigures> figures;  // by word(Volume)
   // From the run's error indicators and diagnostics (nullopt where the run did not record them).
   std::optional<double> max_density_deviation, max_inside_solid, mixing_length_mm;
   bool completed() const { return status == RunStatus::Completed; }
@@ -70,6 +70,6 @@ std::optional<double> fitted_rate(const Curve& curve);
 // than two.
 std::optional<double> slope_between(const Curve& curve, double from_s, double to_s);
 
-const Curve* curve_of(const RunData& run, const std::string& volume);
+const Curve* curve_of(const RunData& run, Volume volume);
 
 }  // namespace twinmix::orchestrator::trends

@@ -33,7 +33,7 @@ Outcome screw_half_fill_best_cross(const Studies& s);
 Outcome fill25_early_fill75_late(const Studies& s);
 Outcome screw_partial_axial_3x(const Studies& s);
 // t(0.9) of `volume` at `fill` over the full fill's (fig17), within [lo, hi].
-Outcome kneading_fill_time_ratio(const Studies& s, const std::string& volume, double fill,
+Outcome kneading_fill_time_ratio(const Studies& s, Volume volume, double fill,
                                  double lo, double hi);
 Outcome reversed_block_halves_t08(const Studies& s);
 Outcome reversed_axial_smaller_gain(const Studies& s);
