@@ -316,6 +316,22 @@ double extruder_flow_speed_m_s(const scene::Scene& scene, const ExtruderGeometry
                    free_fall_speed_m_s(scene.fluid.gravity_m_s2, pool_depth_m)});
 }
 
+double clearance_sound_speed_m_s(const scene::Scene& scene, const ExtruderGeometry& g) {
+  const BooyProfile& profile = g.profile();
+  const double tip_clearance_m = g.barrel().bore_radius_m() - profile.tip_radius_m();
+  const double gap_m = g.barrel().centre_distance_m() - profile.wiping_distance_m();
+  double narrowest_m = 0;
+  for (double clearance_m : {tip_clearance_m, gap_m}) {
+    if (clearance_m > 0) narrowest_m = narrowest_m > 0 ? std::min(narrowest_m, clearance_m) : clearance_m;
+  }
+  if (narrowest_m <= 0) return 0;
+  const double land_m = profile.tip_radius_m() * profile.tip_angle_rad();
+  const double wall_speed_m_s = std::abs(g.omega_rad_s()) * profile.tip_radius_m();
+  const double pressure_pa =
+      scene.fluid.viscosity_pa_s * wall_speed_m_s * land_m / (narrowest_m * narrowest_m);
+  return std::sqrt(pressure_pa / (scene.fluid.density_kg_m3 * kPromisedCompression));
+}
+
 ExtruderParticles build_extruder_particles(const scene::Scene& scene, const StartOptions& start) {
   const auto errors = check_extruder(scene);
   if (!errors.empty()) throw std::invalid_argument(scene::format_errors(errors));
@@ -337,6 +353,7 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene, const Star
   out.fill_level_m = fill_level_m(g, scene.fluid.fill_fraction);
   const double pool_depth_m = partial ? out.fill_level_m + g.barrel().bore_radius_m() : 0;
   s.max_speed_m_s = extruder_flow_speed_m_s(scene, g);
+  s.clearance_sound_speed_m_s = clearance_sound_speed_m_s(scene, g);
   s.free_surface = partial;
   add_warnings(scene, g, s);
   add_compression_warning(scene, s, gravity * pool_depth_m);

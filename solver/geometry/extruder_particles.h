@@ -30,6 +30,13 @@ double free_fall_speed_m_s(double gravity_m_s2, double depth_m);
 // and the speeds above.
 double extruder_flow_speed_m_s(const scene::Scene& scene, const ExtruderGeometry& geometry);
 
+// The least speed of sound that keeps the density within 1 % where the impellers drag viscous
+// fluid through the narrowest clearance (tip or intermeshing gap, g): the lubrication pressure
+// mu U l / g^2 over the tip's land (l = R_t x tip angle, U = omega R_t) against rho0 c^2 x 1 %
+// (docs/physics.md, "The speed of sound of viscous flows"). Negligible for water; for
+// mu = 1 Pa s in the paper's geometry about 2.9 m/s against 10 V = 0.25 m/s.
+double clearance_sound_speed_m_s(const scene::Scene& scene, const ExtruderGeometry& geometry);
+
 // How a packed start (resolution.packed_start) is obtained: read from, or stored in,
 // packing_cache_dir ("" = none; a process also keeps the packings it computed); relax = false
 // gives its particles unrelaxed (the same count and time step: for estimates that need no more).

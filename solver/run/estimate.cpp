@@ -83,6 +83,7 @@ RunEstimate estimate(const scene::Scene& scene) {
     e.fluid_particles = scene.fluid.fill_fraction * fluid_area * g.length_m() / (dp * dp * dp);
     e.wall_particles = s.wall_length_m * layers * g.length_m() / (dp * dp);
     flow.max_speed_m_s = geometry::extruder_flow_speed_m_s(scene, g);
+    flow.clearance_sound_speed_m_s = geometry::clearance_sound_speed_m_s(scene, g);
   }
   e.memory_bytes = e.memory_of_particles();
   const sph::Constants k = sph::derive_constants(scene, flow);

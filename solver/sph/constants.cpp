@@ -1,5 +1,7 @@
 #include "solver/sph/constants.h"
 
+#include <algorithm>
+
 #include "solver/sph/viscosity_xi.h"
 
 namespace twinmix::sph {
@@ -24,8 +26,9 @@ Constants derive_constants(const scene::Scene& scene, const Setup& setup) {
   const double h = scene.resolution.h_over_dp * dp;
   const double rho0 = scene.fluid.density_kg_m3;
   const double V = scene.fluid.max_speed_m_s > 0 ? scene.fluid.max_speed_m_s : setup.max_speed_m_s;
-  const double c = scene.fluid.sound_speed_m_s > 0 ? scene.fluid.sound_speed_m_s
-                                                   : kSoundOverFlowSpeed * V;
+  const double c = scene.fluid.sound_speed_m_s > 0
+                       ? scene.fluid.sound_speed_m_s
+                       : std::max(kSoundOverFlowSpeed * V, setup.clearance_sound_speed_m_s);
   const double xi = scene.physics.viscosity_xi > 0
                         ? scene.physics.viscosity_xi
                         : calibrated_viscosity_xi(scene.resolution.h_over_dp, scene.physics.eta2_over_h2);
