@@ -84,7 +84,7 @@ int run_command(const Args& args) {
   if (result.status != run::result::Status::Completed)
     std::cerr << "twinmix run: " << status << ": " << result.error << "\n";
   std::cout << out_dir << "/result.json: " << status << ", " << result.steps.value_or(0) << " steps, "
-            << result.wall_seconds << " s\n";
+            << result.wall_seconds.value_or(0) << " s\n";
   switch (result.status) {
     case run::result::Status::Completed: return 0;
     case run::result::Status::Unstable: return kExitUnstable;

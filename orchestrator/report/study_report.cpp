@@ -4,6 +4,8 @@
 #include <set>
 #include <sstream>
 
+#include "orchestrator/store/volume.h"
+
 namespace twinmix::orchestrator {
 namespace {
 

@@ -4,6 +4,7 @@
 
 #include "orchestrator/store/clock.h"
 #include "orchestrator/store/store.h"
+#include "orchestrator/store/volume.h"
 #include "orchestrator/study/canonical_json.h"
 
 namespace twinmix::orchestrator {
@@ -211,7 +212,7 @@ RunStatus Store::record_failure(const std::string& run_id, int attempt, const Fa
   auto u = db_->prepare(
       "UPDATE runs SET status = ?, failures = ?, queue_seq = ?, exit_code = ?, exit_signal = ?, "
       "error = ?, finished_at = ?, updated_at = ? WHERE run_id = ?");
-  u.bind(1, retry ? "queued" : "failed").bind(2, failures).bind(3, queue_seq);
+  u.bind(1, to_string(retry ? RunStatus::Queued : RunStatus::Failed)).bind(2, failures).bind(3, queue_seq);
   u.bind(4, failure.exit_code).bind(5, failure.signal).bind(6, failure.error);
   u.bind(7, now).bind(8, now).bind(9, run_id).run();
   json detail = failure.detail;

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "orchestrator/store/volume.h"
 #include "orchestrator/study/canonical_json.h"
 
 namespace twinmix::orchestrator {

@@ -1,6 +1,7 @@
 // The two initial volumes whose mixing <M>(t) the paper follows (eq. 8, Figure 3): Volume One
 // and Volume Two, named "one" and "two" in the store's curves table and the API, V1 and V2 in
-// the trends' summaries.
+// the trends' summaries. The schema's CHECK and its views name the words in SQL
+// (orchestrator/store/schema.cpp), as a migration must keep them.
 #pragma once
 
 #include <string>

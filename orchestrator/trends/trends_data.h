@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "orchestrator/store/store.h"
+#include "orchestrator/store/volume.h"
 
 namespace twinmix::orchestrator::trends {
 

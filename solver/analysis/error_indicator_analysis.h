@@ -1,5 +1,5 @@
 // The run's own error indicators, gathered at every output (always on; a few passes over the
-// fluid per output): result["error_indicators"].
+// fluid per output): RunResult::error_indicators.
 #pragma once
 
 #include "solver/analysis/analysis.h"

@@ -318,10 +318,8 @@ double extruder_flow_speed_m_s(const scene::Scene& scene, const ExtruderGeometry
 
 double clearance_sound_speed_m_s(const scene::Scene& scene, const ExtruderGeometry& g) {
   const BooyProfile& profile = g.profile();
-  const double tip_clearance_m = g.barrel().bore_radius_m() - profile.tip_radius_m();
-  const double gap_m = g.barrel().centre_distance_m() - profile.wiping_distance_m();
   double narrowest_m = 0;
-  for (double clearance_m : {tip_clearance_m, gap_m}) {
+  for (double clearance_m : {g.tip_clearance_m(), g.gap_m()}) {
     if (clearance_m > 0) narrowest_m = narrowest_m > 0 ? std::min(narrowest_m, clearance_m) : clearance_m;
   }
   if (narrowest_m <= 0) return 0;

@@ -33,8 +33,8 @@ double extruder_flow_speed_m_s(const scene::Scene& scene, const ExtruderGeometry
 // The least speed of sound that keeps the density within 1 % where the impellers drag viscous
 // fluid through the narrowest clearance (tip or intermeshing gap, g): the lubrication pressure
 // mu U l / g^2 over the tip's land (l = R_t x tip angle, U = omega R_t) against rho0 c^2 x 1 %
-// (docs/physics.md, "The speed of sound of viscous flows"). Negligible for water; for
-// mu = 1 Pa s in the paper's geometry about 2.9 m/s against 10 V = 0.25 m/s.
+// (docs/physics.md, "The speed of sound of viscous flows"). Below 10 V for water (0.071 m/s in
+// the paper's geometry); 2.37 m/s for mu = 1 Pa s, against 10 V = 0.25 m/s.
 double clearance_sound_speed_m_s(const scene::Scene& scene, const ExtruderGeometry& geometry);
 
 // How a packed start (resolution.packed_start) is obtained: read from, or stored in,

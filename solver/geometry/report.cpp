@@ -25,13 +25,13 @@ json sections_json(const AxialLayout& layout) {
   double z = 0;
   for (std::size_t i = 0; i < layout.sections().size(); ++i) {
     const SectionSpec& s = layout.sections()[i];
-    json j = {{"element", s.kind == ElementKind::Screw ? "screw" : "kneading"},
+    json j = {{"element", s.kind == ElementKind::Screw ? scene::Element::Screw : scene::Element::Kneading},
               {"z0_mm", z / kMm},
               {"z1_mm", (z + s.length_m) / kMm},
               {"twist_deg", -layout.section_phase_change_rad()[i] / kDeg}};
     if (s.kind == ElementKind::Screw) {
       j["lead_mm"] = s.lead_m / kMm;
-      j["handedness"] = s.handedness > 0 ? "right" : "left";
+      j["handedness"] = s.handedness > 0 ? scene::Handedness::Right : scene::Handedness::Left;
     } else {
       j["discs"] = disc_count(s);
       j["disc_width_mm"] = s.length_m / disc_count(s) / kMm;

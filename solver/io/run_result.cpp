@@ -98,10 +98,10 @@ void to_json(json& j, const RunResult& r) {
        {kScene, r.scene},
        {kStartedAt, r.started_at},
        {kFinishedAt, r.finished_at},
-       {kWallSeconds, r.wall_seconds},
+       {kWallSeconds, r.wall_seconds ? json(*r.wall_seconds) : json()},
        {kWarnings, r.warnings},
        {kProvenance, r.provenance}};
-  if (!r.error.empty()) j[kError] = r.error;
+  if (r.status != result::Status::Completed || !r.error.empty()) j[kError] = r.error;
   if (r.particles) j[kParticles] = {{kFluid, r.particles->fluid}, {kWall, r.particles->wall}};
   if (r.constants) {
     j[kConstants] = {{"h_m", r.constants->h_m},
@@ -145,7 +145,7 @@ ResultRead parse_result(const json& j) {
   if (j.contains(kScene)) r.scene = j[kScene];
   r.started_at = string_at(j, kStartedAt);
   r.finished_at = string_at(j, kFinishedAt);
-  r.wall_seconds = number_at(j, kWallSeconds).value_or(0);
+  r.wall_seconds = number_at(j, kWallSeconds);
   if (j.contains(kWarnings) && j[kWarnings].is_array()) {
     for (const auto& w : j[kWarnings]) r.warnings.push_back(w.is_string() ? w.get<std::string>() : w.dump());
   }

@@ -61,7 +61,7 @@ struct RunResult {
   std::string error;                          // the reason, when not completed
   nlohmann::json scene = nlohmann::json::object();  // resolved, as the solver saw it
   std::string started_at, finished_at;        // UTC, ISO 8601
-  double wall_seconds = 0;                    // the run's own wall-clock time
+  std::optional<double> wall_seconds;         // the run's own wall-clock time (always written)
   std::vector<std::string> warnings;
   // Set once the particles exist (a run that fails before has none of these).
   std::optional<ParticleCounts> particles;

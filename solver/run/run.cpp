@@ -136,7 +136,7 @@ RunResult run_scene(const scene::Scene& scene, const Options& options) {
   result.provenance = process_provenance();
   result.provenance["started_at"] = result.started_at;
   result.provenance["finished_at"] = result.finished_at;
-  result.provenance["wall_seconds"] = result.wall_seconds;
+  result.provenance["wall_seconds"] = *result.wall_seconds;
   result.provenance["command"] = options.command;
   if (!options.out_dir.empty()) {
     write_atomically(options.out_dir + "/result.json", nlohmann::json(result).dump(1));

@@ -53,7 +53,8 @@ json without_volatile_keys(json result) {
 }
 
 bool numbers_agree(const json& expected, const json& actual) {
-  if (expected.is_number_integer() && actual.is_number_integer())
+  if (expected.is_number_integer() != actual.is_number_integer()) return false;  // 3 is not 3.0
+  if (expected.is_number_integer())
     return expected.get<std::int64_t>() == actual.get<std::int64_t>();
   const double a = expected.get<double>(), b = actual.get<double>();
   return std::abs(a - b) <= kRelativeTolerance * std::max(std::abs(a), std::abs(b)) + kAbsoluteTolerance;
@@ -148,11 +149,13 @@ TEST(GoldenComparison, ReportsAMovedNumberAMissingKeyAndAChangedLength) {
   compare(golden, {{"a", {{"b", 1.0 + 1e-12}, {"c", {1, 2}}}}, {"s", "x"}}, "", d);
   EXPECT_TRUE(d.empty()) << "a last-bit difference is within the tolerance";
   compare(golden, {{"a", {{"b", 1.000001}, {"c", {1, 2, 3}}}}, {"t", "x"}}, "", d);
-  ASSERT_EQ(d.size(), 4u);
+  compare(json{{"n", 3}}, json{{"n", 3.0}}, "", d);
+  ASSERT_EQ(d.size(), 5u);
   EXPECT_EQ(d[0], ".a.b: expected 1.0, got 1.000001");
   EXPECT_EQ(d[1], ".a.c: expected 2 items, got 3");
   EXPECT_EQ(d[2], ".s: missing");
   EXPECT_EQ(d[3], ".t: not in the golden file");
+  EXPECT_EQ(d[4], ".n: expected 3, got 3.0");
 }
 
 }  // namespace

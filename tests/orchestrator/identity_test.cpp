@@ -63,24 +63,39 @@ TEST(RunId, ChangesWithAnyValueAndWithTheModelVersion) {
   EXPECT_EQ(identity_document(base)["model_version"], TWINMIX_MODEL_VERSION);
 }
 
-// Ids of shipped studies as the build before issue 23's restructuring gave them (`twinmix study
-// FILE --dry-run` of commit 344fe97): a refactoring that changes no run changes none of them.
+// Ids of shipped studies. The resolved scenes are pinned through their run ids under the model
+// version before issue 23's restructuring (twinmix-sph-3; `twinmix study FILE --dry-run` of
+// commit 344fe97): a refactoring that changes no run changes none of them. The study and run ids
+// of this build are pinned too: they changed once, with the model version twinmix-sph-4 (the
+// viscous bound on the sound speed, docs/physics.md), and a change of them without a change of
+// model version is a defect.
 TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
   struct Known {
     const char* file;
     const char* tier;
-    const char* study_id;
-    std::vector<const char*> run_id_prefixes;
+    const char* study_id;                           // this model version
+    std::vector<const char*> run_id_prefixes;       // this model version
+    std::vector<const char*> sph3_run_id_prefixes;  // the same scenes under twinmix-sph-3
   };
-  for (const Known& k : {Known{"studies/fig09.json", "smoke", "0e8b7d688f818f32", {"49833974bdde09f6", "984802bd6e04ee40"}},
-                         Known{"studies/fig15.json", "", "46a4c17eccf66f46", {"b9f37b1506acf52f", "8a78f29e834fa680"}},
-                         Known{"studies/demo.json", "", "d1ad53b5321ece9e", {"82bfdf409522d4ca", "dbebfed2a81b73f2"}}}) {
+  const Known known[] = {
+      {"studies/fig09.json", "smoke", "4a5ad11d8e3b8418", {"093c4fc1f543c0be", "c0eb2ac737ae8d23"},
+       {"49833974bdde09f6", "984802bd6e04ee40"}},
+      {"studies/fig15.json", "", "af5dfbf516fb0d5c", {"3fadf448b1ec0d68", "84fcfcf1c0362415"},
+       {"b9f37b1506acf52f", "8a78f29e834fa680"}},
+      {"studies/demo.json", "", "5c618b558971de07", {"28b6c6a7e5cadd66", "e240bcc7a642c15f"},
+       {"82bfdf409522d4ca", "dbebfed2a81b73f2"}}};
+  ASSERT_STREQ(TWINMIX_MODEL_VERSION, "twinmix-sph-4") << "a new model version pins new ids here";
+  for (const Known& k : known) {
     std::ifstream in(std::string(TWINMIX_SOURCE_DIR) + "/" + k.file);
     const ExpandedStudy study = expand_study(json::parse(in), k.tier);
     ASSERT_TRUE(study.ok()) << k.file << ": " << format_study_errors(study.errors);
     EXPECT_EQ(study.study_id, k.study_id) << k.file;
-    for (std::size_t i = 0; i < k.run_id_prefixes.size(); ++i)
-      EXPECT_EQ(study.points.at(i).run_id.substr(0, 16), k.run_id_prefixes[i]) << k.file << " point " << i;
+    for (std::size_t i = 0; i < k.run_id_prefixes.size(); ++i) {
+      const StudyPoint& point = study.points.at(i);
+      EXPECT_EQ(point.run_id.substr(0, 16), k.run_id_prefixes[i]) << k.file << " point " << i;
+      EXPECT_EQ(run_id(point.scene, "twinmix-sph-3").substr(0, 16), k.sph3_run_id_prefixes[i])
+          << k.file << " point " << i << ": its resolved scene changed";
+    }
   }
 }
 
