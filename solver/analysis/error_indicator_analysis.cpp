@@ -34,9 +34,9 @@ void ErrorIndicatorAnalysis::at_output(const sph::Simulation& sim) {
   max_speed_m_s_ = std::max(max_speed_m_s_, largest_speed_m_s(ps));
   const double dv = std::abs(fluid_volume(ps) / volume0_m3_ - 1);
   if (std::isfinite(dv)) max_volume_change_ = std::max(max_volume_change_, dv);
-  if (count_non_finite(ps) > 0) return;  // the neighbour grid needs finite positions
-  const SolidPenetration p =
-      count_fluid_in_solids(ps, sim.domain(), sim.constants().dp_m, exact_depth_, sim.time());
+  if (count_non_finite(ps) > 0) return;
+  const SolidPenetration p = count_fluid_in_solids(
+      ps, WallPenetration(ps, sim.grid(), sim.constants().dp_m), exact_depth_, sim.time());
   last_inside_ = p.inside, last_escaped_ = p.escaped;
   max_inside_ = std::max(max_inside_, p.inside), max_escaped_ = std::max(max_escaped_, p.escaped);
 }

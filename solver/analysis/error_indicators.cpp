@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "solver/sph/wall_depth.h"
 
@@ -25,21 +27,36 @@ double fluid_mass(const sph::Particles& ps) {
 }
 
 WallPenetration::WallPenetration(const sph::Particles& ps, const sph::Domain& domain, double dp_m)
-    : ps_(ps), domain_(domain), dp_m_(dp_m) {
+    : ps_(ps), dp_m_(dp_m), grid_(nullptr), domain_(domain) {
   if (ps.n_wall() == 0) return;
-  const std::vector<double>* coord[3] = {&ps.x, &ps.y, &ps.z};
+  own_grid_ = std::make_unique<sph::NeighbourGrid>();
+  own_grid_->build(ps, domain, kOwnGridRadiusDp * dp_m);
+  grid_ = own_grid_.get();
+  find_wall_box();
+}
+
+WallPenetration::WallPenetration(const sph::Particles& ps, const sph::NeighbourGrid& grid, double dp_m)
+    : ps_(ps), dp_m_(dp_m), grid_(&grid), domain_(grid.domain()) {
+  if (!(grid.radius() >= dp_m)) {
+    throw std::invalid_argument("WallPenetration: the grid's radius " + std::to_string(grid.radius()) +
+                                " m is below dp " + std::to_string(dp_m) + " m");
+  }
+  if (ps.n_wall() > 0) find_wall_box();
+}
+
+void WallPenetration::find_wall_box() {
+  const std::vector<double>* coord[3] = {&ps_.x, &ps_.y, &ps_.z};
   for (int a = 0; a < 3; ++a) {
-    const auto [mn, mx] = std::minmax_element((*coord[a]).begin() + ps.n_fluid, (*coord[a]).end());
+    const auto [mn, mx] = std::minmax_element((*coord[a]).begin() + ps_.n_fluid, (*coord[a]).end());
     lo_[a] = *mn, hi_[a] = *mx;
   }
-  shallowest_layer_m_ = *std::min_element(ps.depth.begin(), ps.depth.end());
-  grid_.build(ps, domain, dp_m);
+  shallowest_layer_m_ = *std::min_element(ps_.depth.begin(), ps_.depth.end());
 }
 
 double WallPenetration::depth_behind_surface_m(std::size_t i) const {
   if (ps_.n_wall() == 0) return -std::numeric_limits<double>::infinity();
   return sph::depth_behind_walls(ps_, dp_m_, [&](auto&& f) {
-           grid_.for_each_neighbour(ps_, i, f);
+           grid_->for_each_wall_neighbour(ps_, i, f);
          }).depth_m;
 }
 
@@ -54,9 +71,14 @@ bool WallPenetration::escaped(std::size_t i) const {
 
 SolidPenetration count_fluid_in_solids(const sph::Particles& ps, const sph::Domain& domain,
                                        double dp_m, const ExactDepth& exact_depth, double t_s) {
+  if (ps.n_wall() == 0) return {};
+  return count_fluid_in_solids(ps, WallPenetration(ps, domain, dp_m), exact_depth, t_s);
+}
+
+SolidPenetration count_fluid_in_solids(const sph::Particles& ps, const WallPenetration& test,
+                                       const ExactDepth& exact_depth, double t_s) {
   SolidPenetration out;
   if (ps.n_wall() == 0) return out;
-  const WallPenetration test(ps, domain, dp_m);
   std::vector<std::uint8_t> inside(ps.n_fluid, 0), escaped(ps.n_fluid, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 
 #include "solver/sph/domain.h"
 #include "solver/sph/neighbour_grid.h"
@@ -40,7 +41,11 @@ constexpr double kInsideToleranceDp = 0.25;
 // The per-particle test behind count_fluid_in_solids, shared with the run's stability check.
 class WallPenetration {
  public:
+  // With a grid of its own, of cells of dp.
   WallPenetration(const sph::Particles& ps, const sph::Domain& domain, double dp_m);
+  // Over `grid`: these particles' cells at their current positions, of radius at least dp (the
+  // simulation's own, sph::Simulation::grid(): a run's checks build no second grid).
+  WallPenetration(const sph::Particles& ps, const sph::NeighbourGrid& grid, double dp_m);
 
   // How far fluid particle i lies behind the wall surface, m, estimated from its nearest wall
   // particle w within dp: d_w - (x_i - x_w) . n_w (negative in front of the surface); -infinity
@@ -53,12 +58,19 @@ class WallPenetration {
   bool escaped(std::size_t i) const;
 
  private:
+  void find_wall_box();
+
   const sph::Particles& ps_;
-  const sph::Domain& domain_;
   double dp_m_;
   double shallowest_layer_m_ = 0;
   std::array<double, 3> lo_{}, hi_{};  // box of the wall particles
-  sph::NeighbourGrid grid_;
+  // A grid of its own has cells of dp, not dp / 2: the test needs the walls within dp, and cells
+  // of half a spacing over an extruder's box number 27 times the step's own (about 9 million at
+  // dp 0.75 mm: 100 MB of cell starts, docs/performance.md).
+  static constexpr double kOwnGridRadiusDp = 2;
+  std::unique_ptr<sph::NeighbourGrid> own_grid_;
+  const sph::NeighbourGrid* grid_;
+  sph::Domain domain_;
 };
 
 struct SolidPenetration {
@@ -77,6 +89,9 @@ using ExactDepth = std::function<double(const Eigen::Vector3d& p, double t_s)>;
 SolidPenetration count_fluid_in_solids(const sph::Particles& ps, const sph::Domain& domain,
                                        double dp_m, const ExactDepth& exact_depth = {},
                                        double t_s = 0);
+// The same with the test given (WallPenetration over the simulation's grid).
+SolidPenetration count_fluid_in_solids(const sph::Particles& ps, const WallPenetration& test,
+                                       const ExactDepth& exact_depth, double t_s);
 
 // Fluid particles with a non-finite position, velocity or density.
 std::size_t count_non_finite(const sph::Particles& ps);

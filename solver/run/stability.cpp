@@ -21,7 +21,7 @@ std::optional<Instability> check_stability(const sph::Simulation& sim,
   const double rho0 = sim.constants().rho0_kg_m3, c = sim.constants().c_m_s;
   const double dp = sim.constants().dp_m;
   const double max_depth = bounds.max_wall_penetration_dp * dp;
-  const analysis::WallPenetration walls(ps, sim.domain(), dp);
+  const analysis::WallPenetration walls(ps, sim.grid(), dp);
   const auto speed = [&](std::size_t i) {
     return std::sqrt(ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i] + ps.vz[i] * ps.vz[i]);
   };

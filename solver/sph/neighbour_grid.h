@@ -30,7 +30,7 @@ struct ParticlesSpreadTooFar : std::runtime_error {
 };
 
 // A growing buffer of particle indices, filled by NeighbourGrid::append_*. Its storage only grows,
-// by a tenth at a time (a neighbour list's blocks keep theirs from step to step, so their size
+// by a twentieth at a time (a neighbour list's blocks keep theirs from step to step, so their size
 // settles near the largest they needed: the slack is memory, since the list is most of it).
 struct IndexBuffer {
   std::vector<std::uint32_t> j;
@@ -38,7 +38,7 @@ struct IndexBuffer {
   // Room for `extra` more indices after the n held.
   std::uint32_t* room(std::size_t extra) {
     if (n + extra > j.size()) {
-      const std::size_t size = std::max(j.size() + j.size() / 10, n + extra + 256);
+      const std::size_t size = std::max(j.size() + j.size() / 20, n + extra + 256);
       j.reserve(size);  // exactly: resize alone would double the capacity
       j.resize(size);
     }
@@ -73,6 +73,11 @@ class NeighbourGrid {
   template <class F>
   void for_each_fluid_neighbour(const Particles& ps, std::size_t i, F&& f) const {
     visit(fluid_, ps, i, f, radius2_);
+  }
+  // The same, over the wall neighbours only.
+  template <class F>
+  void for_each_wall_neighbour(const Particles& ps, std::size_t i, F&& f) const {
+    visit(wall_, ps, i, f, radius2_);
   }
 
   // The candidates of one cell's stencil, gathered once for all the particles of the cell: their

@@ -71,6 +71,7 @@ void Simulation::restore(Particles state, double time_s, std::size_t steps, doub
   });
   particles_ = std::move(state);
   time_s_ = time_s, steps_ = steps, last_dt_ = last_dt;
+  build_neighbour_list();  // grid() at the restored positions
 }
 
 void Simulation::find_neighbours() {

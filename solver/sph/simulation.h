@@ -21,7 +21,8 @@ class Simulation {
 
   // Continues from a saved state of the same scene (a checkpoint, solver/io/checkpoint.h): the
   // particles as they were after step `steps` at time_s. Throws std::invalid_argument when an
-  // array's length differs from this simulation's (another scene or resolution).
+  // array's length differs from this simulation's (another scene or resolution), and
+  // ParticlesSpreadTooFar when its particles have (grid() is rebuilt at the restored positions).
   void restore(Particles state, double time_s, std::size_t steps, double last_dt);
 
   double time() const { return time_s_; }
@@ -29,6 +30,9 @@ class Simulation {
   double last_dt() const { return last_dt_; }
   const Particles& particles() const { return particles_; }
   const Domain& domain() const { return setup_.domain; }
+  // The cell grid of the particles at their current positions (radius 2h), for analyses that
+  // search near a particle.
+  const NeighbourGrid& grid() const { return grid_; }
   const Constants& constants() const { return constants_; }
   const Setup& setup() const { return setup_; }
   const NeighbourList& neighbours() const { return neighbours_; }

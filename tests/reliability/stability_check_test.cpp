@@ -10,6 +10,7 @@
 #include "solver/run/run.h"
 #include "solver/run/stability.h"
 #include "solver/sph/simulation.h"
+#include "solver/sph/stages.h"
 
 namespace twinmix::run {
 namespace {
@@ -129,12 +130,13 @@ TEST_F(StabilityCheck, TheLowestIndexOfSeveralIsReported) {
 
 // A particle flung far between two checks: the next step stops in the neighbour grid, before
 // allocating cells for the whole box it spans (sph::ParticlesSpreadTooFar), and the report names
-// that particle (run_scene records it as unstable). 100 m above the channel (periodic in x and
-// z) at dp 0.1 mm would be about 7e5 cells along y, 7e7 in all.
+// that particle (run_scene records it as unstable). Its speed takes it about 120 m above the
+// channel (periodic in x and z) in one step of the time step of its state, at dp 0.1 mm about
+// 8e5 cells along y, 8e7 in all.
 TEST_F(StabilityCheck, AParticleFlungFarStopsTheStepAndIsReported) {
   const std::size_t i = middle_particle(sim_.particles(), height());
   sph::Particles state = rest_;
-  state.y[i] = 100;
+  state.vy[i] = 120 / sph::stable_time_step(state, sim_.constants());
   sim_.restore(state, 0.25, 7, sim_.last_dt());
   try {
     sim_.step(1.0);
@@ -144,7 +146,7 @@ TEST_F(StabilityCheck, AParticleFlungFarStopsTheStepAndIsReported) {
     EXPECT_EQ(bad.particle, rest_.id[i]);
     EXPECT_GT(bad.y_m, 99.0);
     EXPECT_NE(bad.what.find("escaped far from the walls"), std::string::npos) << bad.what;
-    EXPECT_NE(bad.what.find("cells for"), std::string::npos) << bad.what;
+    EXPECT_NE(bad.what.find("cells for"), std::string::npos) << bad.what << " (y = " << bad.y_m << " m)";
   }
 }
 
