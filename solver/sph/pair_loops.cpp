@@ -4,7 +4,8 @@
 #include <cmath>
 
 // Two clones of each kernel, chosen once at load time by the CPU (GCC and clang function
-// multi-versioning): AVX2 + FMA (8 floats a vector) and the x86-64 baseline (SSE2, 4 floats).
+// multi-versioning): AVX2 (8 floats a vector) and the x86-64 baseline (SSE2, 4 floats), rounding
+// alike (compiled with -ffp-contract=off).
 #if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
 #define TWINMIX_PAIR_KERNEL __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else

@@ -2,8 +2,9 @@
 // float over the particle's neighbours, accumulated in double: what the passes of fluid_rates.cpp,
 // continuity.cpp and wall_adami2012.cpp call for each particle. A loader fills a PairBatch from
 // the particle state (separations subtracted in double, as minimum images, then cast), a kernel
-// sums the batch with the terms of terms.h. The kernels are compiled for AVX2 + FMA
-// (x86-64-v3) and for the baseline, and the loader picks one at run time (docs/performance.md).
+// sums the batch with the terms of terms.h. The kernels are compiled for AVX2 (x86-64-v3) and for
+// the baseline, and the loader picks one at run time (docs/performance.md); both give the same
+// bits (no fused multiply-add: solver/CMakeLists.txt).
 #pragma once
 
 #include <cstddef>
