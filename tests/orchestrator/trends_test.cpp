@@ -1,124 +1,16 @@
 // The trend checker (orchestrator/trends/trends.h) on a synthetic store whose curves and
-// diagnostics are made by hand, so that each verdict is known.
+// diagnostics are made by hand, so that each verdict is known: the paper's claims.
 #include "orchestrator/trends/trends.h"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <filesystem>
-#include <functional>
-#include <iterator>
-
-#include "orchestrator/store/store.h"
-#include "orchestrator/study/study.h"
-#include "orchestrator/trends/trends_data.h"
-#include "tests/orchestrator/support.h"
+#include "tests/orchestrator/trends_support.h"
 
 namespace twinmix::orchestrator {
 namespace {
 
-using nlohmann::json;
+using namespace trends_testing;
 using testing::TempDir;
-
-const std::filesystem::path kStudies = std::filesystem::path(TWINMIX_SOURCE_DIR) / "studies";
-
-ExpandedStudy expand_file(const std::string& name, const std::string& tier) {
-  return expand_study_text(testing::read_text(kStudies / (name + ".json")), tier);
-}
-
-// --- the checker on hand-made results
-
-using Shape = std::function<double(double t_s)>;
-
-// <M>(t) = m0 + (m1 - m0) t / t_end.
-Shape ramp(double m0, double m1, double t_end) {
-  return [=](double t) { return m0 + (m1 - m0) * t / t_end; };
-}
-// <M>(t) = 1 - (1 - m0) exp(-k t): the exponential approach whose fitted rate is k.
-Shape approach(double m0, double k_1_s) {
-  return [=](double t) { return 1 - (1 - m0) * std::exp(-k_1_s * t); };
-}
-
-std::vector<std::optional<double>> sampled(const Shape& shape, double t_end,
-                                           std::vector<double>& t) {
-  t.clear();
-  std::vector<std::optional<double>> m;
-  for (double s = 0; s <= t_end + 1e-9; s += 0.5) {
-    t.push_back(s);
-    m.push_back(shape(s));
-  }
-  return m;
-}
-
-// A completed run: both volumes' curves, diagnostics, the paper's L unless told, and its density.
-RunResult result(const Shape& one, const Shape& two, double t_end,
-                 json diagnostics = json::object(), double length_mm = 2.25,
-                 double density_deviation = 0.005) {
-  RunResult r;
-  r.status = run::result::Status::Completed;
-  r.curves.volume_one = sampled(one, t_end, r.curves.t_s);
-  r.curves.volume_two = sampled(two, t_end, r.curves.t_s);
-  r.diagnostics = std::move(diagnostics);
-  r.diagnostics["mixing"]["length_m"] = length_mm * 1e-3;
-  r.error_indicators = {{"max_density_deviation", density_deviation},
-                        {"max_particles_inside_solid", 3}};
-  r.wall_seconds = 1;
-  return r;
-}
-
-RunResult result(double one_end, double two_end, double t_end, json diagnostics = json::object()) {
-  return result(ramp(0.1, one_end, t_end), ramp(0.1, two_end, t_end), t_end, std::move(diagnostics));
-}
-
-struct Plane {
-  double peak_mm_s, ftle_eq11_1_s, mean_vz_mm_s, std_vz_mm_s, p01_vz_mm_s;
-};
-
-json section(const Plane& p) {
-  return {{"sections",
-           {{{"z_mm", 37.5},
-             {"peak_in_plane_speed_mm_s", p.peak_mm_s},
-             {"ftle_max_1_s", 2 * p.ftle_eq11_1_s},
-             {"ftle_eq11_max_1_s", p.ftle_eq11_1_s},
-             {"ftle_window_s", {4.0, 6.0}},
-             {"mean_axial_velocity_mm_s", p.mean_vz_mm_s},
-             {"std_axial_velocity_mm_s", p.std_vz_mm_s},
-             {"p01_axial_velocity_mm_s", p.p01_vz_mm_s}}}}};
-}
-
-// Submits `name` at `tier` and completes each run with make(scene).
-void run_study(Store& store, const std::string& name, const std::string& tier,
-               const std::function<RunResult(const json& scene)>& make) {
-  const ExpandedStudy study = expand_file(name, tier);
-  ASSERT_TRUE(study.ok()) << format_study_errors(study.errors);
-  store.submit(study, 1);
-  while (auto claim = store.claim_next("test")) {
-    ASSERT_TRUE(store.import_result(claim->run_id, claim->attempt, make(claim->scene), json::object()));
-  }
-}
-
-const json& row(const json& report, const std::string& id) {
-  for (const auto& r : report["claims"]) {
-    if (r["id"] == id) return r;
-  }
-  throw std::runtime_error("no claim " + id);
-}
-
-Verdict verdict(const json& report, const std::string& id) {
-  return row(report, id)["verdict"].get<Verdict>();
-}
-
-void expect_verdicts(const json& report, const std::vector<std::string>& ids, Verdict expected) {
-  for (const auto& id : ids) {
-    EXPECT_EQ(verdict(report, id), expected) << id << ": " << row(report, id).dump();
-  }
-}
-
-Curve curve_of(const Shape& shape, double t_end) {
-  Curve c;
-  c.m = sampled(shape, t_end, c.t_s);
-  return c;
-}
 
 // The rate measure of docs/trends.md ("Rules"): an exponential approach 25 % slower shows as
 // 0.75 x the fitted rate, where the mean gain of the old checker shows it as about 0.95 x.
@@ -474,75 +366,6 @@ TEST(Trends, EveryVerdictShowsTheDensityAndSolidsOfItsRuns) {
   EXPECT_EQ(r["verdict"], Verdict::Holds);
   EXPECT_TRUE(r["beyond_paper_density"].get<bool>());
   EXPECT_NE(r["note"].get<std::string>().find("beyond the paper's 1 %"), std::string::npos);
-}
-
-TEST(Trends, ConvergenceComparesEachResolutionWithTheFinest) {
-  TempDir dir;
-  Store store(dir / "s.db");
-  run_study(store, "convergence", "smoke", [](const json& scene) {
-    const double dp = scene["resolution"]["dp_mm"].get<double>();
-    return result(0.5 + (dp - 1.5) * 0.1, 0.5, 1);  // error grows linearly with dp
-  });
-  const json c = evaluate_convergence(store, "smoke");
-  EXPECT_DOUBLE_EQ(c["reference_dp_mm"].get<double>(), 1.5);
-  ASSERT_EQ(c["rows"].size(), 4u);
-  for (const auto& r : c["rows"]) {
-    const double dp = r["dp_mm"].get<double>();
-    EXPECT_NEAR(r["max_abs_diff_one"].get<double>(), (dp - 1.5) * 0.1, 1e-12) << dp;
-    EXPECT_NEAR(r["max_abs_diff_two"].get<double>(), 0.0, 1e-12);
-    // Every curve starts at 0.1, so the gains differ as much as the curves, at the end.
-    EXPECT_NEAR(r["max_abs_gain_diff_one"].get<double>(), (dp - 1.5) * 0.1, 1e-12) << dp;
-    EXPECT_EQ(r["samples"], 3);
-  }
-  EXPECT_TRUE(evaluate_convergence(store, "paper")["rows"].empty());
-}
-
-TEST(Trends, ConvergenceGainDifferenceLeavesOutTheInitialOffset) {
-  TempDir dir;
-  Store store(dir / "s.db");
-  // Each resolution samples the initial interface differently (<M>(0) grows with dp), and the
-  // flow mixes the same at every resolution: <M> differs by the offset, its gain not at all.
-  run_study(store, "convergence", "smoke", [](const json& scene) {
-    const double offset = (scene["resolution"]["dp_mm"].get<double>() - 1.5) * 0.1;
-    RunResult r = result(0, 0, 1);
-    r.curves.volume_one = sampled(ramp(0.1 + offset, 0.6 + offset, 1), 1, r.curves.t_s);
-    return r;
-  });
-  const json c = evaluate_convergence(store, "smoke");
-  ASSERT_EQ(c["rows"].size(), 4u);
-  for (const auto& r : c["rows"]) {
-    const double dp = r["dp_mm"].get<double>();
-    EXPECT_NEAR(r["max_abs_diff_one"].get<double>(), (dp - 1.5) * 0.1, 1e-12) << dp;
-    EXPECT_NEAR(r["max_abs_gain_diff_one"].get<double>(), 0.0, 1e-12) << dp;
-  }
-}
-
-TEST(Trends, AnyResolutionLadderGetsTheConvergenceTable) {
-  TempDir dir;
-  Store store(dir / "s.db");
-  json ladder = json::parse(testing::read_text(kStudies / "convergence.json"));
-  ladder["name"] = "my-ladder";
-  const ExpandedStudy study = expand_study_text(ladder.dump(), "smoke");
-  ASSERT_TRUE(study.ok()) << format_study_errors(study.errors);
-  store.submit(study, 1);
-  while (auto claim = store.claim_next("test")) {
-    const double dp = claim->scene["resolution"]["dp_mm"].get<double>();
-    ASSERT_TRUE(store.import_result(claim->run_id, claim->attempt, result(0.5 + dp * 0.1, 0.5, 1),
-                                    json::object()));
-  }
-  const auto record = store.find_study("my-ladder");
-  ASSERT_TRUE(record);
-  const json c = convergence_of_study(store, *record);
-  EXPECT_EQ(c["study"], "my-ladder");
-  EXPECT_DOUBLE_EQ(c["reference_dp_mm"].get<double>(), 1.5);
-  ASSERT_EQ(c["rows"].size(), 4u);
-  EXPECT_NEAR(c["rows"][0]["max_abs_diff_one"].get<double>(), 0.15, 1e-12);  // dp 3 against 1.5
-  EXPECT_TRUE(evaluate_convergence(store, "smoke")["rows"].empty());  // no study "convergence"
-
-  // A study that does not vary the resolution is no ladder.
-  Store other(dir / "o.db");
-  run_study(other, "fig10", "smoke", [](const json&) { return result(0.5, 0.5, 1); });
-  EXPECT_TRUE(convergence_of_study(other, *other.find_study("fig10"))["rows"].empty());
 }
 
 }  // namespace
