@@ -302,6 +302,18 @@ void add_compression_warning(const scene::Scene& scene, sph::Setup& s, double g_
                        " m/s keeps it (docs/physics.md)");
 }
 
+// A c set below the viscous bound of the narrowest clearance (clearance_sound_speed_m_s, which
+// the default never is) lets the lubrication pressure there compress the fluid beyond 1 %.
+void add_clearance_sound_speed_warning(const scene::Scene& scene, sph::Setup& s) {
+  const double c_m_s = sph::derive_constants(scene, s).c_m_s;
+  if (s.clearance_sound_speed_m_s <= c_m_s * (1 + 1e-9)) return;
+  s.warnings.push_back("fluid.sound_speed_m_s: c = " + std::to_string(c_m_s) +
+                       " m/s is below the " + std::to_string(s.clearance_sound_speed_m_s).substr(0, 5) +
+                       " m/s that keeps the viscous pressure mu U l / g^2 of the narrowest clearance "
+                       "within 1 % of rho0 c^2; the density may stray beyond 1 % there "
+                       "(docs/physics.md, \"The speed of sound of viscous flows\")");
+}
+
 }  // namespace
 
 double free_fall_speed_m_s(double gravity_m_s2, double depth_m) {
@@ -355,6 +367,7 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene, const Star
   s.free_surface = partial;
   add_warnings(scene, g, s);
   add_compression_warning(scene, s, gravity * pool_depth_m);
+  add_clearance_sound_speed_warning(scene, s);
 
   // Walls, body by body and layer by layer (added after the fluid below).
   struct Layered {

@@ -256,6 +256,25 @@ TEST(ExtruderParticles, ASoundSpeedTooLowForTheHydrostaticPressureIsWarned) {
   EXPECT_FALSE(warned(0.0));  // c = 10 V
 }
 
+// The base kneading block at mu = 1 Pa s: its clearance bound on c is 2.37 m/s
+// (docs/physics.md, "The speed of sound of viscous flows"); the default c is that bound.
+TEST(ExtruderParticles, ASoundSpeedBelowTheViscousBoundOfTheClearancesIsWarned) {
+  const auto warned = [](double c_m_s) {
+    const scene::Scene s = on_lattice({{"geometry", {{"element", "kneading"}}},
+                                     {"resolution", {{"dp_mm", 3.0}}},
+                                     {"fluid", {{"viscosity_pa_s", 1.0}, {"sound_speed_m_s", c_m_s}}}});
+    for (const auto& w : build_extruder(s).warnings) {
+      if (w.rfind("fluid.sound_speed_m_s", 0) == 0 && w.find("narrowest clearance") != std::string::npos)
+        return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(warned(1.0));
+  EXPECT_TRUE(warned(2.3));
+  EXPECT_FALSE(warned(2.5));
+  EXPECT_FALSE(warned(0.0));  // the default
+}
+
 TEST(ExtruderParticles, GapBelowOneParticleSpacingIsAcceptedWithAWarning) {
   const sph::Setup setup = build_extruder(paper("kneading", 3.0, "monaghan", false));
   ASSERT_FALSE(setup.warnings.empty());
