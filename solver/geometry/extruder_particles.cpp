@@ -287,8 +287,7 @@ void add_warnings(const scene::Scene& scene, const ExtruderGeometry& g, sph::Set
 // The hydrostatic and the dynamic pressure of the fluid, rho0 g H and rho0 V^2 / 2, compress it
 // by (g H + V^2 / 2) / c^2 (the Cole EOS linearised, dp/drho = c^2). With c = 10 V and
 // V^2 >= 2 g H that is at most 1 %; a scene that sets c or V below that is warned.
-void add_compression_warning(const scene::Scene& scene, sph::Setup& s, double g_depth_m2_s2) {
-  const sph::Constants k = sph::derive_constants(scene, s);
+void add_compression_warning(const sph::Constants& k, sph::Setup& s, double g_depth_m2_s2) {
   const double compression =
       (g_depth_m2_s2 + 0.5 * k.max_speed_m_s * k.max_speed_m_s) / (k.c_m_s * k.c_m_s);
   if (compression <= kPromisedCompression * (1 + 1e-9)) return;
@@ -304,8 +303,8 @@ void add_compression_warning(const scene::Scene& scene, sph::Setup& s, double g_
 
 // A c set below the viscous bound of the narrowest clearance (clearance_sound_speed_m_s, which
 // the default never is) lets the lubrication pressure there compress the fluid beyond 1 %.
-void add_clearance_sound_speed_warning(const scene::Scene& scene, sph::Setup& s) {
-  const double c_m_s = sph::derive_constants(scene, s).c_m_s;
+void add_clearance_sound_speed_warning(const sph::Constants& k, sph::Setup& s) {
+  const double c_m_s = k.c_m_s;
   if (s.clearance_sound_speed_m_s <= c_m_s * (1 + 1e-9)) return;
   s.warnings.push_back("fluid.sound_speed_m_s: c = " + std::to_string(c_m_s) +
                        " m/s is below the " + std::to_string(s.clearance_sound_speed_m_s).substr(0, 5) +
@@ -366,8 +365,9 @@ ExtruderParticles build_extruder_particles(const scene::Scene& scene, const Star
   s.clearance_sound_speed_m_s = clearance_sound_speed_m_s(scene, g);
   s.free_surface = partial;
   add_warnings(scene, g, s);
-  add_compression_warning(scene, s, gravity * pool_depth_m);
-  add_clearance_sound_speed_warning(scene, s);
+  const sph::Constants constants = sph::derive_constants(scene, s);
+  add_compression_warning(constants, s, gravity * pool_depth_m);
+  add_clearance_sound_speed_warning(constants, s);
 
   // Walls, body by body and layer by layer (added after the fluid below).
   struct Layered {

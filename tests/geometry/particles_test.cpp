@@ -242,15 +242,21 @@ TEST(ExtruderParticles, PartialFillTakesTheLowestPartUnderGravity) {
   }
 }
 
+// Whether the set-up of `user` with fluid.sound_speed_m_s = c_m_s warns about that field with a
+// message containing `about`.
+bool sound_speed_warned(nlohmann::json user, double c_m_s, const std::string& about = "") {
+  user["resolution"]["dp_mm"] = 3.0;
+  user["fluid"]["sound_speed_m_s"] = c_m_s;
+  for (const auto& w : build_extruder(on_lattice(user)).warnings) {
+    if (w.rfind("fluid.sound_speed_m_s", 0) == 0 && w.find(about) != std::string::npos) return true;
+  }
+  return false;
+}
+
 TEST(ExtruderParticles, ASoundSpeedTooLowForTheHydrostaticPressureIsWarned) {
   const auto warned = [](double c_m_s) {
-    const scene::Scene s = on_lattice({{"geometry", {{"element", "screw"}}},
-                                     {"resolution", {{"dp_mm", 3.0}}},
-                                     {"fluid", {{"fill_fraction", 0.9}, {"sound_speed_m_s", c_m_s}}}});
-    for (const auto& w : build_extruder(s).warnings) {
-      if (w.rfind("fluid.sound_speed_m_s", 0) == 0) return true;
-    }
-    return false;
+    return sound_speed_warned({{"geometry", {{"element", "screw"}}}, {"fluid", {{"fill_fraction", 0.9}}}},
+                              c_m_s);
   };
   EXPECT_TRUE(warned(1.0));   // the old smoke tiers: about 40 % compression at 90 % fill
   EXPECT_FALSE(warned(0.0));  // c = 10 V
@@ -260,14 +266,8 @@ TEST(ExtruderParticles, ASoundSpeedTooLowForTheHydrostaticPressureIsWarned) {
 // (docs/physics.md, "The speed of sound of viscous flows"); the default c is that bound.
 TEST(ExtruderParticles, ASoundSpeedBelowTheViscousBoundOfTheClearancesIsWarned) {
   const auto warned = [](double c_m_s) {
-    const scene::Scene s = on_lattice({{"geometry", {{"element", "kneading"}}},
-                                     {"resolution", {{"dp_mm", 3.0}}},
-                                     {"fluid", {{"viscosity_pa_s", 1.0}, {"sound_speed_m_s", c_m_s}}}});
-    for (const auto& w : build_extruder(s).warnings) {
-      if (w.rfind("fluid.sound_speed_m_s", 0) == 0 && w.find("narrowest clearance") != std::string::npos)
-        return true;
-    }
-    return false;
+    return sound_speed_warned({{"geometry", {{"element", "kneading"}}}, {"fluid", {{"viscosity_pa_s", 1.0}}}},
+                              c_m_s, "narrowest clearance");
   };
   EXPECT_TRUE(warned(1.0));
   EXPECT_TRUE(warned(2.3));
