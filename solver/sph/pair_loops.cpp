@@ -240,6 +240,9 @@ inline double continuity_loop(PairBatch& b, float half_dt, const CubicSplineKern
   const float h = float(kernel.h()), scale = float(kernel.gradient_scale());
   const float support2 = float(kernel.support() * kernel.support());
   const float gx = d.hydrostatic[0], gy = d.hydrostatic[1], gz = d.hydrostatic[2];
+  // A local copy: read through d in the loop, GCC 12 left the loop with the diffusion scalar
+  // ("control flow in loop"; it was a fifth of the step).
+  const float pair_factor = d.pair_factor;
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
     const float rx = dx[s] - half_dt * dvx[s], ry = dy[s] - half_dt * dvy[s], rz = dz[s] - half_dt * dvz[s];
@@ -247,7 +250,7 @@ inline double continuity_loop(PairBatch& b, float half_dt, const CubicSplineKern
     float rate = continuity_rate<float>(m[s], F, dvx[s] * rx + dvy[s] * ry + dvz[s] * rz);
     if constexpr (kDiffusion) {
       const float rho_h = (gx * rx + gy * ry + gz * rz) * (0.5f * (hs_a + hs[s]));
-      rate += DensityDiffusionMolteni2009::rate<float>(d.pair_factor, m[s] * ir[s], drho[s], rho_h, F);
+      rate += DensityDiffusionMolteni2009::rate<float>(pair_factor, m[s] * ir[s], drho[s], rho_h, F);
     }
     t[s] = r2[s] < support2 ? rate : 0.0f;  // the pairs within the support now, as the list's
   }
