@@ -33,8 +33,8 @@ target_link_libraries(twinmix_solver INTERFACE twinmix_run)
 # The pair loops (solver/sph/pair_loops.cpp) vectorise only when the compiler may evaluate both
 # pieces of the kernel's branch-free select (a division in the unused one) and call sqrt without
 # errno: neither flag changes a value the loops compute (docs/performance.md). No contraction of
-# a * b + c into one fused multiply-add: the AVX2 clone would round differently from the baseline
-# one, and a run would give other bits on a node without AVX2 (and in the sanitizer build, which
-# has only the baseline).
+# a * b + c into one fused multiply-add: the AVX2 and AVX-512 clones would round differently from
+# the baseline one, and a run would give other bits on a node without them (and in the sanitizer
+# build, which has only the baseline).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sph/pair_loops.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

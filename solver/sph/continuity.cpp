@@ -34,13 +34,13 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
       const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
       const IndexSpan fluid = list.fluid_of(a);
-      load_continuity_pairs(source, a, va, fluid.begin(), fluid.size(), mi, diffusion, batch);
       const float hs_a = fields.hydrostatic_scale[a];
-      double sum = continuity_pairs(batch, half_dt, k.kernel, dc, hs_a);
+      double sum = continuity_pairs_from(source, a, va, fluid.begin(), fluid.size(), mi, half_dt,
+                                         k.kernel, dc, hs_a, batch);
       if constexpr (Walls::kDummyParticles) {  // dummies take part in (D1) with their extrapolated density
         const IndexSpan walls = list.walls_of(a);
-        load_continuity_pairs(source, a, va, walls.begin(), walls.size(), mi, diffusion, batch);
-        sum += continuity_pairs(batch, half_dt, k.kernel, dc, hs_a);
+        sum += continuity_pairs_from(source, a, va, walls.begin(), walls.size(), mi, half_dt,
+                                     k.kernel, dc, hs_a, batch);
       }
       drho[a] = sum;
     }

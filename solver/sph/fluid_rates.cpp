@@ -38,8 +38,8 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
       double acc[3] = {k.body_force_m_s2.x(), k.body_force_m_s2.y(), k.body_force_m_s2.z()};
       const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
       const IndexSpan nb = list.fluid_of(a);
-      load_momentum_pairs(fluid, a, va, nb.begin(), nb.size(), mi, batch);
-      momentum_pairs(batch, fields.p_over_rho2[a], fields.inv_rho[a], true, pc, acc);
+      momentum_pairs_from(fluid, a, va, nb.begin(), nb.size(), mi, fields.p_over_rho2[a],
+                          fields.inv_rho[a], pc, batch, acc);
       Walls::momentum(ps, a, list.walls_of(a), fields, mi, pc, k, batch, acc);
       out.ax[a] = acc[0], out.ay[a] = acc[1], out.az[a] = acc[2];
     }

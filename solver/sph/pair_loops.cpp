@@ -3,13 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
-// Two clones of each kernel, chosen once at load time by the CPU (GCC and clang function
-// multi-versioning): AVX2 (8 floats a vector) and the x86-64 baseline (SSE2, 4 floats), rounding
-// alike (compiled with -ffp-contract=off).
+// Three clones of each kernel, chosen once at load time by the CPU (GCC and clang function
+// multi-versioning): AVX-512 (x86-64-v4, 16 floats a vector), AVX2 (x86-64-v3, 8 floats) and the
+// x86-64 baseline (SSE2, 4 floats), rounding alike (compiled with -ffp-contract=off).
 #if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define TWINMIX_PAIR_KERNEL __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define TWINMIX_PAIR_KERNEL __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define TWINMIX_PAIR_KERNEL
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define TWINMIX_SCAN_AVX512 1
+#include <immintrin.h>
+#else
+#define TWINMIX_SCAN_AVX512 0
 #endif
 
 namespace twinmix::sph {
@@ -21,11 +27,12 @@ void PairBatch::resize(std::size_t count) {
   for (auto* v : {&dx, &dy, &dz, &r2, &dvx, &dvy, &dvz, &m, &p2, &ir, &p, &rho, &drho, &hs, &vx, &vy, &vz, &tx, &ty, &tz}) v->resize(c);
 }
 
+namespace {
 TWINMIX_PAIR_KERNEL
-std::size_t scan_candidates(const float* fx, const float* fy, const float* fz,
-                            const std::uint32_t* order, std::size_t begin, std::size_t end,
-                            float qx, float qy, float qz, float r2max, std::uint32_t self,
-                            std::uint32_t* to) {
+std::size_t scan_candidates_portable(const float* fx, const float* fy, const float* fz,
+                                     const std::uint32_t* order, std::size_t begin,
+                                     std::size_t end, float qx, float qy, float qz, float r2max,
+                                     std::uint32_t self, std::uint32_t* to) {
   constexpr std::size_t kChunk = 64;
   std::size_t n = 0;
   for (std::size_t first = begin; first < end; first += kChunk) {
@@ -42,6 +49,46 @@ std::size_t scan_candidates(const float* fx, const float* fy, const float* fz,
     }
   }
   return n;
+}
+
+#if TWINMIX_SCAN_AVX512
+// The same test 16 candidates at a time, the hits left-packed by AVX-512's compress (which GCC's
+// vectoriser does not produce): the same floats, the same order, the same list.
+__attribute__((target("avx512f")))
+std::size_t scan_candidates_avx512(const float* fx, const float* fy, const float* fz,
+                                   const std::uint32_t* order, std::size_t begin, std::size_t end,
+                                   float qx, float qy, float qz, float r2max, std::uint32_t self,
+                                   std::uint32_t* to) {
+  const __m512 vqx = _mm512_set1_ps(qx), vqy = _mm512_set1_ps(qy), vqz = _mm512_set1_ps(qz);
+  const __m512 vr2 = _mm512_set1_ps(r2max);
+  const __m512i vself = _mm512_set1_epi32(static_cast<int>(self));
+  std::size_t n = 0, k = begin;
+  for (; k + 16 <= end; k += 16) {
+    const __m512 dx = _mm512_sub_ps(vqx, _mm512_loadu_ps(fx + k));
+    const __m512 dy = _mm512_sub_ps(vqy, _mm512_loadu_ps(fy + k));
+    const __m512 dz = _mm512_sub_ps(vqz, _mm512_loadu_ps(fz + k));
+    const __m512 r2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)),
+                                    _mm512_mul_ps(dz, dz));
+    const __m512i j = _mm512_loadu_si512(order + k);
+    const __mmask16 hit = _mm512_cmp_ps_mask(r2, vr2, _CMP_LT_OQ) & _mm512_cmpneq_epi32_mask(j, vself);
+    // 16 stored, popcount kept: `to` has room for end - begin, and n <= k - begin.
+    _mm512_storeu_si512(to + n, _mm512_maskz_compress_epi32(hit, j));
+    n += static_cast<std::size_t>(__builtin_popcount(hit));
+  }
+  return n + scan_candidates_portable(fx, fy, fz, order, k, end, qx, qy, qz, r2max, self, to + n);
+}
+#endif
+}  // namespace
+
+std::size_t scan_candidates(const float* fx, const float* fy, const float* fz,
+                            const std::uint32_t* order, std::size_t begin, std::size_t end,
+                            float qx, float qy, float qz, float r2max, std::uint32_t self,
+                            std::uint32_t* to) {
+#if TWINMIX_SCAN_AVX512
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (avx512) return scan_candidates_avx512(fx, fy, fz, order, begin, end, qx, qy, qz, r2max, self, to);
+#endif
+  return scan_candidates_portable(fx, fy, fz, order, begin, end, qx, qy, qz, r2max, self, to);
 }
 
 TWINMIX_PAIR_KERNEL
@@ -128,50 +175,6 @@ void load_field(const double* field, std::size_t offset, const std::uint32_t* nb
   for (std::size_t s = 0; s < n; ++s) out[s] = float(field[nb[s] - offset]);
 }
 
-namespace {
-// The loaders above, one array at a time: each loop vectorises on its own (fused into one loop
-// over all fields, GCC 12 vectorised none of it and the step took twice as long).
-template <bool kMomentum>
-inline void load_pairs(const PairSource& src, std::size_t a, const double va[3],
-                       const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                       PairBatch& out) {
-  load_separations(src.x, src.y, src.z, a, nb, n, mi, out);
-  load_differences(src.vx, src.vy, src.vz, src.v_offset, va, nb, n, out.dvx.data(),
-                   out.dvy.data(), out.dvz.data());
-  load_field(src.m, 0, nb, n, out.m.data());
-  if constexpr (kMomentum) {
-    load_field(src.p2, 0, nb, n, out.p2.data());
-    load_field(src.ir, 0, nb, n, out.ir.data());
-  }
-}
-
-inline void load_density_differences(const double* rho, std::size_t a, const std::uint32_t* nb,
-                                     std::size_t n, float* out) {
-  const double rho_a = rho[a];
-#pragma omp simd
-  for (std::size_t s = 0; s < n; ++s) out[s] = float(rho_a - rho[nb[s]]);
-}
-}  // namespace
-
-TWINMIX_PAIR_KERNEL
-void load_continuity_pairs(const PairSource& src, std::size_t a, const double va[3],
-                           const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                           bool with_diffusion, PairBatch& out) {
-  load_pairs<false>(src, a, va, nb, n, mi, out);
-  if (with_diffusion) {
-    load_field(src.ir, 0, nb, n, out.ir.data());
-    load_field(src.hs, 0, nb, n, out.hs.data());
-    load_density_differences(src.rho, a, nb, n, out.drho.data());
-  }
-}
-
-TWINMIX_PAIR_KERNEL
-void load_momentum_pairs(const PairSource& src, std::size_t a, const double va[3],
-                         const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                         PairBatch& out) {
-  load_pairs<true>(src, a, va, nb, n, mi, out);
-}
-
 // The sum of v[0..n) in double, in an order fixed by n alone: kLanes interleaved partial sums
 // (which vectorise without reassociating anything), then the tail, then the lanes in order.
 constexpr std::size_t kLanes = 8;
@@ -186,6 +189,16 @@ inline double lane_sum(const float* v, std::size_t n) {
   double sum = 0;
   for (std::size_t l = 0; l < kLanes; ++l) sum += lane[l];
   return sum + tail;
+}
+
+// One pair's momentum coefficient, eq. (6): m_b F (viscosity + pressure), its term that times
+// r_ab; pres is the pressure coefficient (or 0). Plain numbers in, for the vectoriser.
+inline float momentum_pair_coefficient(float r2, float v_dot_r, float m_b, float ir_b, float pres,
+                                       float h, float scale, float visc_pair_factor,
+                                       float inv_rho_a, float eta2) {
+  const float F = cubic_spline_gradient_factor(std::sqrt(r2), h, scale);
+  const float visc = ViscosityCleary1998::coefficient(visc_pair_factor, inv_rho_a * ir_b, v_dot_r, r2, eta2);
+  return m_b * F * (visc + pres);
 }
 
 TWINMIX_PAIR_KERNEL
@@ -210,59 +223,140 @@ void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool wit
   const float eta2 = float(k.viscosity.eta2_m2), visc_pair_factor = k.visc_pair_factor;
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
-    const float F = cubic_spline_gradient_factor(std::sqrt(r2[s]), h, scale);
     const float v_dot_r = dvx[s] * dx[s] + dvy[s] * dy[s] + dvz[s] * dz[s];
-    const float visc = ViscosityCleary1998::coefficient(visc_pair_factor, inv_rho_a * ir[s], v_dot_r, r2[s], eta2);
     const float pres = pressure_on * pressure_coefficient<float>(p_over_rho2_a, p2[s]);
-    const float coef = m[s] * F * (visc + pres);
+    const float coef = momentum_pair_coefficient(r2[s], v_dot_r, m[s], ir[s], pres, h, scale,
+                                                 visc_pair_factor, inv_rho_a, eta2);
     tx[s] = coef * dx[s], ty[s] = coef * dy[s], tz[s] = coef * dz[s];
   }
   acc[0] += lane_sum(tx, n), acc[1] += lane_sum(ty, n), acc[2] += lane_sum(tz, n);
 }
 
 namespace {
-template <bool kDiffusion>
-inline double continuity_loop(PairBatch& b, float half_dt, const CubicSplineKernel& kernel,
-                              const DiffusionPairConstants& d, float hs_a) {
-  const std::size_t n = b.n;
-  const float* dx = b.dx.data();
-  const float* dy = b.dy.data();
-  const float* dz = b.dz.data();
-  const float* dvx = b.dvx.data();
-  const float* dvy = b.dvy.data();
-  const float* dvz = b.dvz.data();
-  const float* m = b.m.data();
-  const float* r2 = b.r2.data();
-  const float* ir = b.ir.data();
-  const float* drho = b.drho.data();
-  const float* hs = b.hs.data();
-  float* t = b.tx.data();
-  const float h = float(kernel.h()), scale = float(kernel.gradient_scale());
-  const float support2 = float(kernel.support() * kernel.support());
-  const float gx = d.hydrostatic[0], gy = d.hydrostatic[1], gz = d.hydrostatic[2];
-  // A local copy: read through d in the loop, GCC 12 left the loop with the diffusion scalar
-  // ("control flow in loop"; it was a fifth of the step).
-  const float pair_factor = d.pair_factor;
+// Loads and momentum kernel in one loop (no batch in between): each pair's term as momentum_pairs
+// computes it, from the state directly.
+template <bool kPx, bool kPy, bool kPz>
+__attribute__((always_inline)) inline void fused_momentum(const PairSource& src, std::size_t a, const double va[3],
+                           const std::uint32_t* __restrict nb, std::size_t n,
+                           const MinimumImage& image, float p_over_rho2_a, float inv_rho_a,
+                           const MomentumPairConstants& k, PairBatch& b, double acc[3]) {
+  b.resize(n);
+  const double* __restrict x = src.x;
+  const double* __restrict y = src.y;
+  const double* __restrict z = src.z;
+  const double* __restrict vx = src.vx;
+  const double* __restrict vy = src.vy;
+  const double* __restrict vz = src.vz;
+  const float* __restrict m = src.m;
+  const float* __restrict p2 = src.p2;
+  const float* __restrict ir = src.ir;
+  float* __restrict tx = b.tx.data();
+  float* __restrict ty = b.ty.data();
+  float* __restrict tz = b.tz.data();
+  const double px = image.period[0], py = image.period[1], pz = image.period[2];
+  const double hx = image.half[0], hy = image.half[1], hz = image.half[2];
+  const double xa = x[a], ya = y[a], za = z[a], vxa = va[0], vya = va[1], vza = va[2];
+  const std::size_t off = src.v_offset;
+  const float h = float(k.kernel.h()), scale = float(k.kernel.gradient_scale());
+  const float eta2 = float(k.viscosity.eta2_m2), visc_pair_factor = k.visc_pair_factor;
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
-    const float rx = dx[s] - half_dt * dvx[s], ry = dy[s] - half_dt * dvy[s], rz = dz[s] - half_dt * dvz[s];
-    const float F = cubic_spline_gradient_factor(std::sqrt(rx * rx + ry * ry + rz * rz), h, scale);
-    float rate = continuity_rate<float>(m[s], F, dvx[s] * rx + dvy[s] * ry + dvz[s] * rz);
-    if constexpr (kDiffusion) {
-      const float rho_h = (gx * rx + gy * ry + gz * rz) * (0.5f * (hs_a + hs[s]));
-      rate += DensityDiffusionMolteni2009::rate<float>(pair_factor, m[s] * ir[s], drho[s], rho_h, F);
-    }
-    t[s] = r2[s] < support2 ? rate : 0.0f;  // the pairs within the support now, as the list's
+    const std::uint32_t j = nb[s];
+    const float ex = float(image_delta<kPx>(xa - x[j], px, hx));
+    const float ey = float(image_delta<kPy>(ya - y[j], py, hy));
+    const float ez = float(image_delta<kPz>(za - z[j], pz, hz));
+    const float r2 = ex * ex + ey * ey + ez * ez;
+    const float dvx = float(vxa - vx[j - off]), dvy = float(vya - vy[j - off]), dvz = float(vza - vz[j - off]);
+    const float v_dot_r = dvx * ex + dvy * ey + dvz * ez;
+    const float pres = pressure_coefficient<float>(p_over_rho2_a, p2[j]);
+    const float coef = momentum_pair_coefficient(r2, v_dot_r, m[j], ir[j], pres, h, scale,
+                                                 visc_pair_factor, inv_rho_a, eta2);
+    tx[s] = coef * ex, ty[s] = coef * ey, tz[s] = coef * ez;
   }
-  return lane_sum(t, n);
+  acc[0] += lane_sum(tx, n), acc[1] += lane_sum(ty, n), acc[2] += lane_sum(tz, n);
 }
 }  // namespace
 
 TWINMIX_PAIR_KERNEL
-double continuity_pairs(PairBatch& b, float half_dt, const CubicSplineKernel& kernel,
-                        const DiffusionPairConstants& diffusion, float hs_a) {
-  if (diffusion.pair_factor > 0) return continuity_loop<true>(b, half_dt, kernel, diffusion, hs_a);
-  return continuity_loop<false>(b, half_dt, kernel, diffusion, hs_a);
+void momentum_pairs_from(const PairSource& src, std::size_t a, const double va[3],
+                          const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                          float p_over_rho2_a, float inv_rho_a, const MomentumPairConstants& k,
+                          PairBatch& b, double acc[3]) {
+  if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {
+    return fused_momentum<false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
+  }
+  return fused_momentum<true, true, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
+}
+
+namespace {
+// Loads and continuity kernel in one loop, as fused_momentum.
+template <bool kDiffusion, bool kPx, bool kPy, bool kPz>
+__attribute__((always_inline)) inline double fused_continuity(
+    const PairSource& src, std::size_t a, const double va[3], const std::uint32_t* __restrict nb,
+    std::size_t n, const MinimumImage& image, float half_dt, const CubicSplineKernel& kernel,
+    const DiffusionPairConstants& d, float hs_a, PairBatch& b) {
+  b.resize(n);
+  const double* __restrict x = src.x;
+  const double* __restrict y = src.y;
+  const double* __restrict z = src.z;
+  const double* __restrict vx = src.vx;
+  const double* __restrict vy = src.vy;
+  const double* __restrict vz = src.vz;
+  const double* __restrict rho = src.rho;
+  const float* __restrict m = src.m;
+  const float* __restrict ir = src.ir;
+  const float* __restrict hs = src.hs;
+  float* __restrict t = b.tx.data();
+  const double px = image.period[0], py = image.period[1], pz = image.period[2];
+  const double hx = image.half[0], hy = image.half[1], hz = image.half[2];
+  const double xa = x[a], ya = y[a], za = z[a], vxa = va[0], vya = va[1], vza = va[2];
+  const double rho_a = kDiffusion ? rho[a] : 0.0;
+  const std::size_t off = src.v_offset;
+  const float h = float(kernel.h()), scale = float(kernel.gradient_scale());
+  const float support2 = float(kernel.support() * kernel.support());
+  const float gx = d.hydrostatic[0], gy = d.hydrostatic[1], gz = d.hydrostatic[2];
+  const float pair_factor = d.pair_factor;  // locals: read through d, GCC 12 left the loop scalar
+#pragma omp simd
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::uint32_t j = nb[s];
+    const float ex = float(image_delta<kPx>(xa - x[j], px, hx));
+    const float ey = float(image_delta<kPy>(ya - y[j], py, hy));
+    const float ez = float(image_delta<kPz>(za - z[j], pz, hz));
+    const float r2 = ex * ex + ey * ey + ez * ez;
+    const float dvx = float(vxa - vx[j - off]), dvy = float(vya - vy[j - off]), dvz = float(vza - vz[j - off]);
+    const float rx = ex - half_dt * dvx, ry = ey - half_dt * dvy, rz = ez - half_dt * dvz;
+    const float F = cubic_spline_gradient_factor(std::sqrt(rx * rx + ry * ry + rz * rz), h, scale);
+    float rate = continuity_rate<float>(m[j], F, dvx * rx + dvy * ry + dvz * rz);
+    if constexpr (kDiffusion) {
+      const float rho_h = (gx * rx + gy * ry + gz * rz) * (0.5f * (hs_a + hs[j]));
+      rate += DensityDiffusionMolteni2009::rate<float>(pair_factor, m[j] * ir[j], float(rho_a - rho[j]), rho_h, F);
+    }
+    t[s] = r2 < support2 ? rate : 0.0f;  // the pairs within the support now, as the list's
+  }
+  return lane_sum(t, n);
+}
+
+template <bool kDiffusion>
+__attribute__((always_inline)) inline double continuity_on_axes(const PairSource& src, std::size_t a, const double va[3],
+                                 const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                                 float half_dt, const CubicSplineKernel& kernel,
+                                 const DiffusionPairConstants& d, float hs_a, PairBatch& b) {
+  if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {  // the extruders
+    return fused_continuity<kDiffusion, false, false, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
+  }
+  return fused_continuity<kDiffusion, true, true, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
+}
+}  // namespace
+
+TWINMIX_PAIR_KERNEL
+double continuity_pairs_from(const PairSource& src, std::size_t a, const double va[3],
+                             const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                             float half_dt, const CubicSplineKernel& kernel,
+                             const DiffusionPairConstants& diffusion, float hs_a, PairBatch& b) {
+  if (diffusion.pair_factor > 0) {
+    return continuity_on_axes<true>(src, a, va, nb, n, mi, half_dt, kernel, diffusion, hs_a, b);
+  }
+  return continuity_on_axes<false>(src, a, va, nb, n, mi, half_dt, kernel, diffusion, hs_a, b);
 }
 
 TWINMIX_PAIR_KERNEL

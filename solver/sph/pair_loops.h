@@ -2,9 +2,10 @@
 // float over the particle's neighbours, accumulated in double: what the passes of fluid_rates.cpp,
 // continuity.cpp and wall_adami2012.cpp call for each particle. A loader fills a PairBatch from
 // the particle state (separations subtracted in double, as minimum images, then cast), a kernel
-// sums the batch with the terms of terms.h. The kernels are compiled for AVX2 (x86-64-v3) and for
-// the baseline, and the loader picks one at run time (docs/performance.md); both give the same
-// bits (no fused multiply-add: solver/CMakeLists.txt).
+// sums the batch with the terms of terms.h (the fluid pairs' momentum: loads and kernel in one
+// loop). The kernels are compiled for AVX-512 (x86-64-v4), AVX2 (x86-64-v3) and the baseline,
+// and the loader picks one at run time (docs/performance.md); all give the same bits (no fused
+// multiply-add: solver/CMakeLists.txt).
 #pragma once
 
 #include <cstddef>
@@ -70,15 +71,6 @@ struct PairSource {
   const double* rho;
   const float *m, *p2, *ir, *hs;
 };
-// dx..r2, dv (v_a - v_b) and m of every neighbour; with_diffusion: also ir, hs and drho
-// (rho_a - rho_b, subtracted in double); for momentum: p2 and ir.
-void load_continuity_pairs(const PairSource& src, std::size_t a, const double va[3],
-                           const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                           bool with_diffusion, PairBatch& out);
-void load_momentum_pairs(const PairSource& src, std::size_t a, const double va[3],
-                         const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                         PairBatch& out);
-
 // The constants of the momentum kernel.
 struct MomentumPairConstants {
   CubicSplineKernel kernel;
@@ -90,6 +82,13 @@ struct MomentumPairConstants {
 void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool with_pressure,
                     const MomentumPairConstants& k, double acc[3]);
 
+// Pressure and Cleary viscosity, eq. (6), of a's neighbours nb[0..n) read from src (v_b at
+// b - src.v_offset): adds to acc[3]. Loads and kernel in one loop (b: scratch).
+void momentum_pairs_from(const PairSource& src, std::size_t a, const double va[3],
+                          const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                          float p_over_rho2_a, float inv_rho_a, const MomentumPairConstants& k,
+                          PairBatch& b, double acc[3]);
+
 // The constants of the density diffusion (D1) in the continuity kernel; pair_factor 0 = none.
 struct DiffusionPairConstants {
   float pair_factor = 0;               // 2 delta h c
@@ -97,10 +96,13 @@ struct DiffusionPairConstants {
 };
 
 // Continuity, eq. (3), with the density diffusion (D1) if diffusion.pair_factor > 0 (hs_a: s_a),
-// of a's batch at the mid-step separations r_ab - half_dt v_ab, over the pairs within the
-// kernel's support at r_ab (the neighbour list may hold a few just beyond).
-double continuity_pairs(PairBatch& b, float half_dt, const CubicSplineKernel& kernel,
-                        const DiffusionPairConstants& diffusion, float hs_a);
+// over a's neighbours nb[0..n) read from src, at the mid-step separations r_ab - half_dt v_ab,
+// over the pairs within the kernel's support at r_ab (the neighbour list may hold a few just
+// beyond); loads and kernel in one loop (b: scratch).
+double continuity_pairs_from(const PairSource& src, std::size_t a, const double va[3],
+                             const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
+                             float half_dt, const CubicSplineKernel& kernel,
+                             const DiffusionPairConstants& diffusion, float hs_a, PairBatch& b);
 
 // The kernel-weighted sums of the Adami extrapolation of a wall particle (Adami et al. 2012, eq.
 // 27 and 22): sum W, sum P W, sum rho W r_wf, sum W v_f, from the batch's dx..r2, p, rho and vx..vz

@@ -46,8 +46,8 @@ void WallsAdami2012::momentum(const Particles& ps, std::size_t a, IndexSpan wall
   // Against the ghost velocity of each wall particle (a wall-only array).
   const PairSource source = pair_source(ps, ps.ux, ps.uy, ps.uz, ps.n_fluid, f);
   const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
-  load_momentum_pairs(source, a, va, walls.begin(), walls.size(), mi, batch);
-  momentum_pairs(batch, f.p_over_rho2[a], f.inv_rho[a], true, pc, acc);
+  momentum_pairs_from(source, a, va, walls.begin(), walls.size(), mi, f.p_over_rho2[a], f.inv_rho[a],
+                      pc, batch, acc);
 }
 
 }  // namespace twinmix::sph

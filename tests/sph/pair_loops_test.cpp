@@ -204,3 +204,39 @@ TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnce) {
     }
   }
 }
+
+// The scan's result is the same on every CPU: on this machine's (AVX-512's compress where it has
+// it, else the portable loop) it equals a plain one-candidate-at-a-time test of the same float
+// expression, for lengths that leave tails of every size, with self and candidates exactly at the
+// radius among them.
+TEST(NeighbourScan, KeepsExactlyTheCandidatesWithinTheRadiusInOrder) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-2.f, 2.f);
+  const float qx = 0.25f, qy = -0.5f, qz = 1.0f, r2max = 1.0f;
+  for (std::size_t count = 0; count <= 70; ++count) {
+    std::vector<float> fx(count), fy(count), fz(count);
+    std::vector<std::uint32_t> order(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      fx[k] = qx + u(rng), fy[k] = qy + u(rng), fz[k] = qz + u(rng);
+      order[k] = static_cast<std::uint32_t>(1000 + 3 * k);
+      if (k % 7 == 3) fx[k] = qx + 1.0f, fy[k] = qy, fz[k] = qz;  // r2 exactly r2max: out
+      if (k % 11 == 5) fx[k] = qx + 0.5f, fy[k] = qy, fz[k] = qz;  // well inside
+    }
+    const std::uint32_t self = count > 20 ? order[20] : 999;
+    if (count > 20) fx[20] = qx, fy[20] = qy, fz[20] = qz;
+    std::vector<std::uint32_t> expected;
+    for (std::size_t k = 0; k < count; ++k) {
+      const float dx = qx - fx[k], dy = qy - fy[k], dz = qz - fz[k];
+      if (dx * dx + dy * dy + dz * dz < r2max && order[k] != self) expected.push_back(order[k]);
+    }
+    for (std::size_t begin : {std::size_t(0), std::size_t(count / 3)}) {
+      std::vector<std::uint32_t> got(count + 1, 0);
+      const std::size_t n = sph::scan_candidates(fx.data(), fy.data(), fz.data(), order.data(), begin,
+                                                 count, qx, qy, qz, r2max, self, got.data());
+      got.resize(n);
+      std::vector<std::uint32_t> want;
+      for (std::uint32_t j : expected) if (j >= 1000 + 3 * begin) want.push_back(j);
+      EXPECT_EQ(got, want) << "count " << count << " begin " << begin;
+    }
+  }
+}
