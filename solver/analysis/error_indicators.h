@@ -41,7 +41,7 @@ constexpr double kInsideToleranceDp = 0.25;
 // The per-particle test behind count_fluid_in_solids, shared with the run's stability check.
 class WallPenetration {
  public:
-  // With a grid of its own, of cells of dp.
+  // With a grid of its own, of radius and cells 2 dp.
   WallPenetration(const sph::Particles& ps, const sph::Domain& domain, double dp_m);
   // Over `grid`: these particles' cells at their current positions, of radius at least dp (the
   // simulation's own, sph::Simulation::grid(): a run's checks build no second grid).
@@ -64,8 +64,9 @@ class WallPenetration {
   double dp_m_;
   double shallowest_layer_m_ = 0;
   std::array<double, 3> lo_{}, hi_{};  // box of the wall particles
-  // A grid of its own has cells of dp, not dp / 2: the test needs the walls within dp, and cells
-  // of half a spacing over an extruder's box number 27 times the step's own (about 9 million at
+  // A grid of its own has a radius of 2 dp (cells of its radius, sph::NeighbourGrid), not dp:
+  // the test needs the walls within dp, and a grid of cells much smaller than the step's own
+  // (2h, 3 dp) over an extruder's box holds millions of cells (at dp / 2, about 9 million at
   // dp 0.75 mm: 100 MB of cell starts, docs/performance.md).
   static constexpr double kOwnGridRadiusDp = 2;
   std::unique_ptr<sph::NeighbourGrid> own_grid_;

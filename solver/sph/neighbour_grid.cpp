@@ -17,11 +17,14 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
   for (int a = 0; a < 3; ++a) {
     if (domain.periodic[a]) {
       lo_[a] = domain.lo[a];
-      n_[a] = static_cast<std::int32_t>(std::floor(domain.length(a) * kReach / radius));
-      if (n_[a] < 2 * kReach + 1) {
+      // Beyond twice the radius (and the float scan's margin), one image of a particle at most
+      // lies within the radius of another, so a stencil that sees a cell through two images
+      // (fewer than 2 kReach + 1 cells along the axis) still finds each pair once.
+      if (!(domain.length(a) > 2 * radius * (1 + kFloatScanMargin))) {
         throw std::invalid_argument(std::string("periodic length along ") + kAxis[a] +
-                                    " must be at least 2.5 times the interaction radius 2h");
+                                    " must be more than twice the interaction radius 2h");
       }
+      n_[a] = static_cast<std::int32_t>(std::floor(domain.length(a) * kReach / radius));
       cell_size_[a] = domain.length(a) / n_[a];
       continue;
     }

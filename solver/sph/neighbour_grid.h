@@ -1,5 +1,7 @@
-// Cell-linked list with cells of half the interaction radius, numbered x-fastest, so that the
-// 5 x 5 x 5 stencil around a particle is 25 runs of contiguous cells. Fluid and wall particles are
+// Cell-linked list with cells of the interaction radius, numbered x-fastest, so that the 3 x 3 x 3
+// stencil around a particle is 9 runs of contiguous cells (cells of half the radius, 25 runs of a
+// 5 x 5 x 5 stencil, scanned 42 % fewer candidates but gathered them per cell of 3.4 particles
+// instead of 27: the step took 1.3 x as long, docs/performance.md). Fluid and wall particles are
 // sorted into two separate copies of the cells, each with its positions in cell order, which the
 // distance tests stream through: a pass that needs only the fluid (the wall extrapolation) never
 // tests a wall particle, and a gather fills each list from its own copy.
@@ -48,17 +50,19 @@ struct IndexBuffer {
 
 class NeighbourGrid {
  public:
-  static constexpr int kReach = 2;  // cells per radius: the stencil spans -2..2 cells per axis
+  static constexpr int kReach = 1;  // cells per radius: the stencil spans -1..1 cells per axis
   static constexpr double kFloatScanMargin = 1e-4;  // of the squared radius (append_*)
   static constexpr std::size_t kScanSlice = 128;    // candidates scanned at a time (append_*)
-  static constexpr std::int64_t kMaxCellsPerParticle = 64;
-  static constexpr std::int64_t kMinCellCap = std::int64_t(1) << 24;  // 3 x 64 MiB of cell starts
+  // The bounds on the grid's size, as a volume: they were 64 cells a particle and 2^24 cells with
+  // cells of h, and the cells are now 8 times their volume.
+  static constexpr std::int64_t kMaxCellsPerParticle = 8;
+  static constexpr std::int64_t kMinCellCap = std::int64_t(1) << 21;  // 3 x 8 MiB of cell starts
 
   // Sorts all particles into cells. Throws ParticlesSpreadTooFar when the cells would number more
   // than kMaxCellsPerParticle per particle (and more than kMinCellCap), which only escaped
   // particles do: a scene's grid has fewer cells than particles (the box of the walls, cells of
-  // h). Throws std::invalid_argument if a periodic axis holds fewer
-  // than 2 kReach + 1 cells (the stencil would then visit an image twice).
+  // 2h). Throws std::invalid_argument if a periodic axis is not longer than twice the radius
+  // (a particle could then see another through two images).
   void build(const Particles& particles, const Domain& domain, double radius);
 
   // Calls f(j, dx, dy, dz, r2) for every particle j != i within the radius of particle i, where

@@ -75,7 +75,19 @@ std::size_t scan_candidates_avx512(const float* fx, const float* fy, const float
     _mm512_storeu_si512(to + n, _mm512_maskz_compress_epi32(hit, j));
     n += static_cast<std::size_t>(__builtin_popcount(hit));
   }
-  return n + scan_candidates_portable(fx, fy, fz, order, k, end, qx, qy, qz, r2max, self, to + n);
+  if (k < end) {  // the tail, masked; stored hit by hit, within the room
+    const __mmask16 in = static_cast<__mmask16>((1u << (end - k)) - 1);
+    const __m512 dx = _mm512_sub_ps(vqx, _mm512_maskz_loadu_ps(in, fx + k));
+    const __m512 dy = _mm512_sub_ps(vqy, _mm512_maskz_loadu_ps(in, fy + k));
+    const __m512 dz = _mm512_sub_ps(vqz, _mm512_maskz_loadu_ps(in, fz + k));
+    const __m512 r2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)),
+                                    _mm512_mul_ps(dz, dz));
+    const __m512i j = _mm512_maskz_loadu_epi32(in, order + k);
+    const __mmask16 hit = in & _mm512_cmp_ps_mask(r2, vr2, _CMP_LT_OQ) & _mm512_cmpneq_epi32_mask(j, vself);
+    _mm512_mask_compressstoreu_epi32(to + n, hit, j);
+    n += static_cast<std::size_t>(__builtin_popcount(hit));
+  }
+  return n;
 }
 #endif
 }  // namespace

@@ -131,8 +131,8 @@ TEST_F(StabilityCheck, TheLowestIndexOfSeveralIsReported) {
 // A particle flung far between two checks: the next step stops in the neighbour grid, before
 // allocating cells for the whole box it spans (sph::ParticlesSpreadTooFar), and the report names
 // that particle (run_scene records it as unstable). Its speed takes it about 120 m above the
-// channel (periodic in x and z) in one step of the time step of its state, at dp 0.1 mm about
-// 8e5 cells along y, 8e7 in all.
+// channel (periodic in x and z) in one step of the time step of its state, at dp 0.1 mm (cells
+// of 2h) about 4e5 cells along y, 1e7 in all.
 TEST_F(StabilityCheck, AParticleFlungFarStopsTheStepAndIsReported) {
   const std::size_t i = middle_particle(sim_.particles(), height());
   sph::Particles state = rest_;

@@ -131,7 +131,16 @@ TEST(Periodic, NeighboursAcrossTheBoundary) {
     ++found;
   });
   EXPECT_EQ(found, 1);
-  EXPECT_THROW(grid.build(ps, d, 0.45), std::invalid_argument);  // fewer than 5 half-radius cells
+  // A period just over twice the radius: two cells along each axis, which the 3-cell stencil
+  // sees through two images, and still each pair once, as its minimum image.
+  grid.build(ps, d, 0.48);
+  std::vector<int> seen(3, 0);
+  grid.for_each_neighbour(ps, 0, [&](std::size_t j, double dx, double, double, double) {
+    ++seen[j];
+    EXPECT_NEAR(dx, j == 1 ? 0.1 : -0.45, 1e-12) << j;
+  });
+  EXPECT_EQ(seen, (std::vector<int>{0, 1, 1}));
+  EXPECT_THROW(grid.build(ps, d, 0.5), std::invalid_argument);  // a period of twice the radius
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveTheSameBits) {
