@@ -52,6 +52,7 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
   n_cells_ = ncell;
   ++build_count_;
   cell_of_.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     std::int32_t k[3];
     for (int a = 0; a < 3; ++a) {
@@ -78,6 +79,7 @@ void NeighbourGrid::sort_into(SortedCells& cells, std::size_t first, std::size_t
     cells.order[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
   cells.fx.resize(n), cells.fy.resize(n), cells.fz.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = cells.order[k];
     cells.fx[k] = float(ps.x[i] - lo_[0]), cells.fy[k] = float(ps.y[i] - lo_[1]);
