@@ -30,7 +30,9 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
 #pragma omp parallel
   {
     PairBatch batch;
-#pragma omp for schedule(static)
+    // Chunks taken in turn: the particles beside the walls have more neighbours, and static halves
+    // left a thread waiting (docs/performance.md). Each particle's sum is the same either way.
+#pragma omp for schedule(dynamic, 256)
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
       const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
       const IndexSpan fluid = list.fluid_of(a);

@@ -33,7 +33,9 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
 #pragma omp parallel
   {
     PairBatch batch;
-#pragma omp for schedule(static)
+    // Chunks taken in turn: the particles beside the walls have more neighbours, and static halves
+    // left a thread waiting (docs/performance.md). Each particle's sum is the same either way.
+#pragma omp for schedule(dynamic, 256)
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
       double acc[3] = {k.body_force_m_s2.x(), k.body_force_m_s2.y(), k.body_force_m_s2.z()};
       const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};

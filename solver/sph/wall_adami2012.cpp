@@ -11,7 +11,9 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
 #pragma omp parallel
   {
     PairBatch batch;
-#pragma omp for schedule(static)
+    // Chunks taken in turn: the particles beside the walls have more neighbours, and static halves
+    // left a thread waiting (docs/performance.md). Each particle's sum is the same either way.
+#pragma omp for schedule(dynamic, 256)
     for (std::size_t w = 0; w < nw; ++w) {
       const std::size_t i = ps.n_fluid + w;
       const IndexSpan nb = list.fluid_of(i);
