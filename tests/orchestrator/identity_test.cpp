@@ -78,7 +78,9 @@ TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
     std::vector<const char*> sph3_run_id_prefixes;  // the same scenes under twinmix-sph-3
   };
   const Known known[] = {
-      {"studies/fig09.json", "smoke", "4a5ad11d8e3b8418", {"093c4fc1f543c0be", "c0eb2ac737ae8d23"},
+      // fig09's study id changed on 2026-12-22 with its file (the tier fine_30s added, push-out
+      // in the fine tiers: a study's id covers its whole file); its smoke runs did not.
+      {"studies/fig09.json", "smoke", "a5295cc9045de2b2", {"093c4fc1f543c0be", "c0eb2ac737ae8d23"},
        {"49833974bdde09f6", "984802bd6e04ee40"}},
       {"studies/fig15.json", "", "af5dfbf516fb0d5c", {"3fadf448b1ec0d68", "84fcfcf1c0362415"},
        {"b9f37b1506acf52f", "8a78f29e834fa680"}},
