@@ -30,8 +30,9 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
 #pragma omp parallel
   {
     PairBatch batch;
-    // Chunks taken in turn: the particles beside the walls have more neighbours, and static halves
-    // left a thread waiting (docs/performance.md). Each particle's sum is the same either way.
+    // Chunks taken in turn: where another load slows one core, static halves leave the other
+    // waiting (13 % on 2 threads; 4 % dearer on a quiet machine, docs/performance.md). Each
+    // particle's sum is the same either way.
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
       const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};

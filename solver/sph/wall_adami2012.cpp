@@ -11,8 +11,9 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
 #pragma omp parallel
   {
     PairBatch batch;
-    // Chunks taken in turn: the particles beside the walls have more neighbours, and static halves
-    // left a thread waiting (docs/performance.md). Each particle's sum is the same either way.
+    // Chunks taken in turn: where another load slows one core, static halves leave the other
+    // waiting (13 % on 2 threads; 4 % dearer on a quiet machine, docs/performance.md). Each
+    // particle's sum is the same either way.
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t w = 0; w < nw; ++w) {
       const std::size_t i = ps.n_fluid + w;
