@@ -123,12 +123,23 @@ inline double image_delta(double d, double period, double half) {
   return d - period * (double(d > half) - double(d < -half));
 }
 
+// r_a - r_b of the minimum image on the periodic axes, subtracted in double and cast: the one
+// definition of a pair's separation in the loops below.
+template <bool kPx, bool kPy, bool kPz>
+inline void pair_separation(double xa, double ya, double za, double xb, double yb, double zb,
+                            const double period[3], const double half[3], float& ex, float& ey,
+                            float& ez) {
+  ex = float(image_delta<kPx>(xa - xb, period[0], half[0]));
+  ey = float(image_delta<kPy>(ya - yb, period[1], half[1]));
+  ez = float(image_delta<kPz>(za - zb, period[2], half[2]));
+}
+
 template <bool kPx, bool kPy, bool kPz>
 inline void separations(const double* x, const double* y, const double* z, std::size_t a,
                         const std::uint32_t* nb, std::size_t n, const MinimumImage& image,
                         PairBatch& out) {
-  const double px = image.period[0], py = image.period[1], pz = image.period[2];
-  const double hx = image.half[0], hy = image.half[1], hz = image.half[2];
+  const double period[3] = {image.period[0], image.period[1], image.period[2]};
+  const double half[3] = {image.half[0], image.half[1], image.half[2]};
   float* dx = out.dx.data();
   float* dy = out.dy.data();
   float* dz = out.dz.data();
@@ -137,9 +148,8 @@ inline void separations(const double* x, const double* y, const double* z, std::
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t b = nb[s];
-    const float ex = float(image_delta<kPx>(xa - x[b], px, hx));
-    const float ey = float(image_delta<kPy>(ya - y[b], py, hy));
-    const float ez = float(image_delta<kPz>(za - z[b], pz, hz));
+    float ex, ey, ez;
+    pair_separation<kPx, kPy, kPz>(xa, ya, za, x[b], y[b], z[b], period, half, ex, ey, ez);
     dx[s] = ex, dy[s] = ey, dz[s] = ez;
     r2[s] = ex * ex + ey * ey + ez * ez;
   }
@@ -265,8 +275,8 @@ __attribute__((always_inline)) inline void fused_momentum(const PairSource& src,
   float* __restrict tx = b.tx.data();
   float* __restrict ty = b.ty.data();
   float* __restrict tz = b.tz.data();
-  const double px = image.period[0], py = image.period[1], pz = image.period[2];
-  const double hx = image.half[0], hy = image.half[1], hz = image.half[2];
+  const double period[3] = {image.period[0], image.period[1], image.period[2]};
+  const double half[3] = {image.half[0], image.half[1], image.half[2]};
   const double xa = x[a], ya = y[a], za = z[a], vxa = va[0], vya = va[1], vza = va[2];
   const std::size_t off = src.v_offset;
   const float h = float(k.kernel.h()), scale = float(k.kernel.gradient_scale());
@@ -274,9 +284,8 @@ __attribute__((always_inline)) inline void fused_momentum(const PairSource& src,
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t j = nb[s];
-    const float ex = float(image_delta<kPx>(xa - x[j], px, hx));
-    const float ey = float(image_delta<kPy>(ya - y[j], py, hy));
-    const float ez = float(image_delta<kPz>(za - z[j], pz, hz));
+    float ex, ey, ez;
+    pair_separation<kPx, kPy, kPz>(xa, ya, za, x[j], y[j], z[j], period, half, ex, ey, ez);
     const float r2 = ex * ex + ey * ey + ez * ez;
     const float dvx = float(vxa - vx[j - off]), dvy = float(vya - vy[j - off]), dvz = float(vza - vz[j - off]);
     const float v_dot_r = dvx * ex + dvy * ey + dvz * ez;
@@ -319,8 +328,8 @@ __attribute__((always_inline)) inline double fused_continuity(
   const float* __restrict ir = src.ir;
   const float* __restrict hs = src.hs;
   float* __restrict t = b.tx.data();
-  const double px = image.period[0], py = image.period[1], pz = image.period[2];
-  const double hx = image.half[0], hy = image.half[1], hz = image.half[2];
+  const double period[3] = {image.period[0], image.period[1], image.period[2]};
+  const double half[3] = {image.half[0], image.half[1], image.half[2]};
   const double xa = x[a], ya = y[a], za = z[a], vxa = va[0], vya = va[1], vza = va[2];
   const double rho_a = kDiffusion ? rho[a] : 0.0;
   const std::size_t off = src.v_offset;
@@ -331,9 +340,8 @@ __attribute__((always_inline)) inline double fused_continuity(
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t j = nb[s];
-    const float ex = float(image_delta<kPx>(xa - x[j], px, hx));
-    const float ey = float(image_delta<kPy>(ya - y[j], py, hy));
-    const float ez = float(image_delta<kPz>(za - z[j], pz, hz));
+    float ex, ey, ez;
+    pair_separation<kPx, kPy, kPz>(xa, ya, za, x[j], y[j], z[j], period, half, ex, ey, ez);
     const float r2 = ex * ex + ey * ey + ez * ez;
     const float dvx = float(vxa - vx[j - off]), dvy = float(vya - vy[j - off]), dvz = float(vza - vz[j - off]);
     const float rx = ex - half_dt * dvx, ry = ey - half_dt * dvy, rz = ez - half_dt * dvz;
