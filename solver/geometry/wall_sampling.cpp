@@ -185,6 +185,16 @@ std::vector<WallPoint> sample_sweep(const ClosedCurve& curve, const Sweep& sweep
   return out;
 }
 
+namespace {
+// The in-plane outward normal of the slice turned by phase_rad at q (by central differences).
+Vec2 outward_normal(const BooyProfile& profile, const Vec2& q, double phase_rad, double step_m) {
+  const double h = 1e-3 * step_m;
+  const auto sd = [&](const Vec2& p) { return profile.signed_distance(rotate(p, -phase_rad)); };
+  const Vec2 g(sd(q + Vec2(h, 0)) - sd(q - Vec2(h, 0)), sd(q + Vec2(0, h)) - sd(q - Vec2(0, h)));
+  return g.norm() > 0 ? Vec2(g / g.norm()) : Vec2(0, 0);
+}
+}  // namespace
+
 std::vector<WallPoint> step_face_candidates(const BooyProfile& profile, const Vec2& axis_m,
                                             double z_face_m, double phase_below_rad,
                                             double phase_above_rad, double depth_m, double dp_m) {
@@ -204,6 +214,21 @@ std::vector<WallPoint> step_face_candidates(const BooyProfile& profile, const Ve
       } else if (above < 0 && below > 0) {
         out.push_back({{at.x(), at.y(), z_face_m + depth_m}, {0, 0, -1}});
         rim_distance.push_back(std::min(-above, below));
+      } else if (above < 0 && below < 0) {
+        // Inside both slices: under a rim where one slice's side meets the other's face (a
+        // concave edge seen from the fluid), the solid's layer at depth d is the quarter circle
+        // of radius d about the rim, which neither the side's rows (they end on the face's
+        // plane) nor the face's lattice (it ends on the rim) reach.
+        const auto wedge = [&](double inside_m, double phase_rad, double side) {
+          if (!(-inside_m < depth_m)) return;
+          const double a = -inside_m, b = std::sqrt(depth_m * depth_m - a * a);
+          const Vec2 n = outward_normal(profile, q, phase_rad, spacing);
+          const Eigen::Vector3d normal = Eigen::Vector3d(a * n.x(), a * n.y(), -side * b).normalized();
+          out.push_back({{at.x(), at.y(), z_face_m + side * b}, normal});
+          rim_distance.push_back(0);
+        };
+        wedge(above, phase_above_rad, -1.0);  // the upper slice's side over the lower's face
+        wedge(below, phase_below_rad, 1.0);   // the lower slice's side under the upper's face
       }
     }
   }

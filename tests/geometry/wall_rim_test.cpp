@@ -108,5 +108,60 @@ TEST(AdamiLayers, CoverTheRimsOfTheFacesBetweenStaggeredDiscs) {
   EXPECT_GT(worst, 0.8) << "lowest ratio of wall particle to solid kernel volume beside a rim";
 }
 
+
+// Under a covered rim (one disc's side standing on the next one's face: a concave edge seen from
+// the fluid) the solid's layers round the edge as quarter circles of their depth about it
+// (docs/physics.md, "Walls"). The side's rows end on the face's plane and the face's lattice ends
+// on the rim, so until 2026-12-22 nothing sampled those quarters: a point of the solid there lay
+// about 1.15 dp from the nearest wall particle (half the chord of a quarter circle of radius 1.5 dp),
+// where a lattice of dp leaves at most 0.87 dp, and fluid at dp 1 mm entered the solid there
+// (docs/reliability.md). Every point of the solid between the first and the last layer under such a
+// rim must have a wall particle within 1 dp.
+TEST(AdamiLayers, FillTheSolidUnderTheCoveredRims) {
+  const scene::Scene s = testing::resolved({{"geometry", {{"element", "kneading"}, {"stagger_deg", 90}}},
+                                            {"resolution", {{"dp_mm", 3.0}}},
+                                            {"wall", {{"model", "adami"}}}});
+  const ExtruderGeometry g(s);
+  const ExtruderParticles ep = build_extruder_particles(s);
+  const sph::Particles& ps = ep.setup.particles;
+  const double dp = s.resolution.dp_mm * kMm, L = g.length_m();
+  const double first = ep.wall_layer_depth_m.front(), last = ep.wall_layer_depth_m.back();
+  const double width = s.geometry.disc_width_mm * kMm;
+  const Impeller& imp = g.impeller(1);
+  double worst = 0;
+  std::size_t points = 0;
+  for (double z0 = width; z0 < L - 1e-9; z0 += width) {  // the faces inside the block
+    for (double dz = -last + dp / 8; dz < last; dz += dp / 4) {
+      const double z = z0 + dz, z_across = z0 - (dz > 0 ? dp / 2 : -dp / 2);
+      for (double x = -5 * kMm; x <= 50 * kMm; x += dp / 4) {
+        for (double y = -28 * kMm; y <= 28 * kMm; y += dp / 4) {
+          const Vec2 q(x, y);
+          // In the solid of both slices, within the layers' depth of the slice across the face's
+          // side: under a covered rim.
+          const double across = imp.slice_signed_distance(q, z_across, 0);
+          if (!(imp.slice_signed_distance(q, z, 0) < 0 && across < 0 && across > -last)) continue;
+          const Eigen::Vector3d p(x, y, z);
+          const double depth = -imp.signed_distance(p, 0, 4 * dp);
+          if (depth < first || depth > last) continue;
+          double nearest2 = 1e300;
+          for (std::size_t w = 0; w < ps.n_wall(); ++w) {
+            if (ps.body[w] != kLeftImpellerBody + 1) continue;
+            Eigen::Vector3d d = p - Eigen::Vector3d(ps.x0[w], ps.y0[w], ps.z0[w]);
+            d.z() -= L * std::round(d.z() / L);
+            nearest2 = std::min(nearest2, d.squaredNorm());
+          }
+          ++points;
+          worst = std::max(worst, std::sqrt(nearest2) / dp);
+        }
+      }
+    }
+  }
+  ASSERT_GT(points, 100u);
+  RecordProperty("worst_nearest_dp", std::to_string(worst));
+  RecordProperty("points", std::to_string(points));
+  EXPECT_LT(worst, 1.0) << "farthest point of the solid under a covered rim from its nearest wall "
+                           "particle, in dp, over " << points << " points";
+}
+
 }  // namespace
 }  // namespace twinmix::geometry

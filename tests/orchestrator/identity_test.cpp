@@ -66,9 +66,9 @@ TEST(RunId, ChangesWithAnyValueAndWithTheModelVersion) {
 // Ids of shipped studies. The resolved scenes are pinned through their run ids under the model
 // version before issue 23's restructuring (twinmix-sph-3; `twinmix study FILE --dry-run` of
 // commit 344fe97): a refactoring that changes no run changes none of them. The study and run ids
-// of this build are pinned too: they changed once, with the model version twinmix-sph-4 (the
-// viscous bound on the sound speed, docs/physics.md), and a change of them without a change of
-// model version is a defect.
+// of this build are pinned too: they changed with the model version twinmix-sph-4 (the viscous
+// bound on the sound speed, docs/physics.md) and again with twinmix-sph-5 (the dummy layers
+// under covered rims), and a change of them without a change of model version is a defect.
 TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
   struct Known {
     const char* file;
@@ -80,13 +80,13 @@ TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
   const Known known[] = {
       // fig09's study id changed on 2026-12-22 with its file (the tier fine_30s added, push-out
       // in the fine tiers: a study's id covers its whole file); its smoke runs did not.
-      {"studies/fig09.json", "smoke", "a5295cc9045de2b2", {"093c4fc1f543c0be", "c0eb2ac737ae8d23"},
+      {"studies/fig09.json", "smoke", "83b5e4c59d2b3703", {"a7bc0c3b7ff40368", "a7cd7690fa4bdd78"},
        {"49833974bdde09f6", "984802bd6e04ee40"}},
-      {"studies/fig15.json", "", "af5dfbf516fb0d5c", {"3fadf448b1ec0d68", "84fcfcf1c0362415"},
+      {"studies/fig15.json", "", "e7fe388161bd3e0c", {"c8a86ad19ed0f104", "8a4fcf65bf681fb4"},
        {"b9f37b1506acf52f", "8a78f29e834fa680"}},
-      {"studies/demo.json", "", "5c618b558971de07", {"28b6c6a7e5cadd66", "e240bcc7a642c15f"},
+      {"studies/demo.json", "", "c427fee9666ebc25", {"d61599bfd29d3c85", "04dc421e3ecb91a3"},
        {"82bfdf409522d4ca", "dbebfed2a81b73f2"}}};
-  ASSERT_STREQ(TWINMIX_MODEL_VERSION, "twinmix-sph-4") << "a new model version pins new ids here";
+  ASSERT_STREQ(TWINMIX_MODEL_VERSION, "twinmix-sph-5") << "a new model version pins new ids here";
   for (const Known& k : known) {
     std::ifstream in(std::string(TWINMIX_SOURCE_DIR) + "/" + k.file);
     const ExpandedStudy study = expand_study(json::parse(in), k.tier);
