@@ -56,14 +56,23 @@ double exact_wall_volume(const ExtruderGeometry& g, const sph::CubicSplineKernel
   return sum;
 }
 
+// The kneading block at stagger 90 deg (every face between its discs half exposed), dp = 3 mm.
+struct StaggeredBlock {
+  scene::Scene s = testing::resolved({{"geometry", {{"element", "kneading"}, {"stagger_deg", 90}}},
+                                      {"resolution", {{"dp_mm", 3.0}}},
+                                      {"wall", {{"model", "adami"}}}});
+  ExtruderGeometry g{s};
+  ExtruderParticles ep = build_extruder_particles(s);
+  double dp = s.resolution.dp_mm * kMm, L = g.length_m();
+};
+
 TEST(AdamiLayers, CoverTheRimsOfTheFacesBetweenStaggeredDiscs) {
-  const scene::Scene s = testing::resolved({{"geometry", {{"element", "kneading"}, {"stagger_deg", 90}}},
-                                            {"resolution", {{"dp_mm", 3.0}}},
-                                            {"wall", {{"model", "adami"}}}});
-  const ExtruderGeometry g(s);
-  const ExtruderParticles ep = build_extruder_particles(s);
+  const StaggeredBlock block;
+  const scene::Scene& s = block.s;
+  const ExtruderGeometry& g = block.g;
+  const ExtruderParticles& ep = block.ep;
   const sph::Particles& ps = ep.setup.particles;
-  const double dp = s.resolution.dp_mm * kMm, L = g.length_m();
+  const double dp = block.dp, L = block.L;
   const double depth = ep.wall_layer_depth_m.back() + dp / 2;  // the layers' cells reach this deep
   const sph::CubicSplineKernel k(s.resolution.h_over_dp * dp);
   // Points dp/2 in front of an impeller, within dp of a face plane (z = n disc widths), clear of
@@ -118,13 +127,12 @@ TEST(AdamiLayers, CoverTheRimsOfTheFacesBetweenStaggeredDiscs) {
 // (docs/reliability.md). Every point of the solid between the first and the last layer under such a
 // rim must have a wall particle within 1 dp.
 TEST(AdamiLayers, FillTheSolidUnderTheCoveredRims) {
-  const scene::Scene s = testing::resolved({{"geometry", {{"element", "kneading"}, {"stagger_deg", 90}}},
-                                            {"resolution", {{"dp_mm", 3.0}}},
-                                            {"wall", {{"model", "adami"}}}});
-  const ExtruderGeometry g(s);
-  const ExtruderParticles ep = build_extruder_particles(s);
+  const StaggeredBlock block;
+  const scene::Scene& s = block.s;
+  const ExtruderGeometry& g = block.g;
+  const ExtruderParticles& ep = block.ep;
   const sph::Particles& ps = ep.setup.particles;
-  const double dp = s.resolution.dp_mm * kMm, L = g.length_m();
+  const double dp = block.dp, L = block.L;
   const double first = ep.wall_layer_depth_m.front(), last = ep.wall_layer_depth_m.back();
   const double width = s.geometry.disc_width_mm * kMm;
   const Impeller& imp = g.impeller(1);
