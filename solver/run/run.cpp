@@ -96,6 +96,9 @@ RunResult run_scene(const scene::Scene& scene, const Options& options) {
       const double t_output = std::min(next_output * every_s, end_s);
       try {
         sim.step(t_output);
+      } catch (const sph::ParticlesCrowded& e) {
+        instability = crowded(sim, e);
+        break;
       } catch (const sph::ParticlesSpreadTooFar& e) {
         instability = spread_too_far(sim, e.what());
         break;

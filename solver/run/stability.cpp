@@ -84,4 +84,11 @@ Instability spread_too_far(const sph::Simulation& sim, const std::string& why) {
                      "fluid particle escaped far from the walls: " + why};
 }
 
+Instability crowded(const sph::Simulation& sim, const sph::ParticlesCrowded& e) {
+  const sph::Particles& ps = sim.particles();
+  const std::size_t i = e.particle;
+  return Instability{sim.time(), sim.steps(), ps.id[i], ps.x[i], ps.y[i], ps.z[i],
+                     std::string("fluid particles crowded: ") + e.what()};
+}
+
 }  // namespace twinmix::run

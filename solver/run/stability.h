@@ -43,4 +43,7 @@ std::optional<Instability> check_stability(const sph::Simulation& sim,
 // the one farthest from the centre of the walls' box; `why` is the grid's message.
 Instability spread_too_far(const sph::Simulation& sim, const std::string& why);
 
+// The report of a step stopped by a collapse (sph::ParticlesCrowded): its particle, and why.
+Instability crowded(const sph::Simulation& sim, const sph::ParticlesCrowded& e);
+
 }  // namespace twinmix::run

@@ -8,7 +8,8 @@
 
 namespace twinmix::sph {
 
-void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radius) {
+void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radius,
+                         std::size_t max_fluid_per_cell) {
   domain_ = domain;
   radius2_ = radius * radius;
   const std::size_t n = ps.size();
@@ -52,17 +53,35 @@ void NeighbourGrid::build(const Particles& ps, const Domain& domain, double radi
   n_cells_ = ncell;
   ++build_count_;
   cell_of_.resize(n);
-#pragma omp parallel for schedule(static)
+  // A non-finite coordinate has no cell (the bounds above pass over it, and its cast is
+  // undefined): it would land in cell 0 with every other such particle, whose lists then grow as
+  // their count squared until the memory runs out.
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(&& : finite)
   for (std::size_t i = 0; i < n; ++i) {
     std::int32_t k[3];
     for (int a = 0; a < 3; ++a) {
       const double v = (*coord[a])[i];
-      std::int32_t c = static_cast<std::int32_t>(std::floor((v - lo_[a]) / cell_size_[a]));
-      k[a] = std::clamp(c, 0, n_[a] - 1);
+      const double c = std::floor((v - lo_[a]) / cell_size_[a]);
+      finite = finite && std::isfinite(c);
+      k[a] = std::isfinite(c) ? static_cast<std::int32_t>(std::clamp(c, 0.0, double(n_[a] - 1))) : 0;
     }
     cell_of_[i] = k[0] + n_[0] * (k[1] + n_[1] * k[2]);
   }
+  if (!finite) throw ParticlesSpreadTooFar("a particle's position is not finite (NaN or Inf)");
   sort_into(fluid_, 0, ps.n_fluid, ps);
+  if (max_fluid_per_cell > 0) {
+    std::int64_t most = 0, crowded = 0;
+    for (std::int64_t c = 0; c < n_cells_; ++c) {
+      const std::int64_t count = fluid_.start[c + 1] - fluid_.start[c];
+      if (count > most) most = count, crowded = c;
+    }
+    if (most > std::int64_t(max_fluid_per_cell)) {
+      throw ParticlesCrowded(std::to_string(most) + " fluid particles in one cell of the neighbour grid, more than " +
+                                 std::to_string(max_fluid_per_cell) + " (a collapse)",
+                             fluid_.order[fluid_.start[crowded]]);
+    }
+  }
   sort_into(wall_, ps.n_fluid, n, ps);
 }
 

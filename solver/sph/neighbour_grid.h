@@ -31,6 +31,15 @@ struct ParticlesSpreadTooFar : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Thrown by NeighbourGrid::build when more fluid particles share a cell than the bound it was
+// given: a collapse, whose neighbour lists would grow as the square of the crowd. `particle` is
+// the first fluid particle of the most crowded cell.
+struct ParticlesCrowded : ParticlesSpreadTooFar {
+  ParticlesCrowded(const std::string& what, std::size_t particle_index)
+      : ParticlesSpreadTooFar(what), particle(particle_index) {}
+  std::size_t particle;
+};
+
 // A growing buffer of particle indices, filled by NeighbourGrid::append_*. Its storage only grows,
 // by a twentieth at a time (a neighbour list's blocks keep theirs from step to step, so their size
 // settles near the largest they needed: the slack is memory, since the list is most of it).
@@ -62,8 +71,10 @@ class NeighbourGrid {
   // than kMaxCellsPerParticle per particle (and more than kMinCellCap), which only escaped
   // particles do: a scene's grid has fewer cells than particles (the box of the walls, cells of
   // 2h). Throws std::invalid_argument if a periodic axis is not longer than twice the radius
-  // (a particle could then see another through two images).
-  void build(const Particles& particles, const Domain& domain, double radius);
+  // (a particle could then see another through two images). Throws ParticlesCrowded when a
+  // cell holds more than max_fluid_per_cell fluid particles (0: no bound).
+  void build(const Particles& particles, const Domain& domain, double radius,
+             std::size_t max_fluid_per_cell = 0);
 
   // Calls f(j, dx, dy, dz, r2) for every particle j != i within the radius of particle i, where
   // (dx, dy, dz) = r_i - r_j (minimum image) and r2 its squared length: the fluid first, then

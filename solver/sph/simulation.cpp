@@ -1,6 +1,7 @@
 #include "solver/sph/simulation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -76,14 +77,19 @@ void Simulation::restore(Particles state, double time_s, std::size_t steps, doub
 
 void Simulation::find_neighbours() {
   if (steps_ % kReorderEverySteps == 0) {
-    grid_.build(particles_, setup_.domain, constants_.kernel.support());
+    grid_.build(particles_, setup_.domain, constants_.kernel.support(), most_fluid_per_cell());
     sort_fluid_by_cell();
   }
   build_neighbour_list();
 }
 
+std::size_t Simulation::most_fluid_per_cell() const {
+  const double cell_over_dp = constants_.kernel.support() / constants_.dp_m;
+  return static_cast<std::size_t>(std::ceil(kMostCompression * cell_over_dp * cell_over_dp * cell_over_dp)) + 8;
+}
+
 void Simulation::build_neighbour_list() {
-  grid_.build(particles_, setup_.domain, constants_.kernel.support());
+  grid_.build(particles_, setup_.domain, constants_.kernel.support(), most_fluid_per_cell());
   const bool wall_lists =
       with_wall_model(constants_.wall_model, [](auto walls) { return decltype(walls)::kNeedsWallLists; });
   neighbours_.build(particles_, grid_, wall_lists);

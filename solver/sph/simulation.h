@@ -55,6 +55,11 @@ class Simulation {
   void sort_fluid_by_cell();
 
   static constexpr std::size_t kReorderEverySteps = 20;
+  // A grid cell (2h across) holding more than this many times the fluid particles of a uniform
+  // fluid at spacing dp stops the step (sph::ParticlesCrowded): a collapse, 8 times the
+  // density, whose lists would otherwise grow as the crowd squared until the memory runs out.
+  static constexpr double kMostCompression = 8;
+  std::size_t most_fluid_per_cell() const;
 
   Setup setup_;  // bodies and domain; its particles are moved into particles_
   Particles particles_;

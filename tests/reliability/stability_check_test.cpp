@@ -150,5 +150,51 @@ TEST_F(StabilityCheck, AParticleFlungFarStopsTheStepAndIsReported) {
   }
 }
 
+// Particles whose velocity became NaN between two checks: their positions are NaN after the next
+// drift, and the grid stops the step (before 2026-12-22 they all fell into cell 0, whose lists
+// grew as their count squared: a run that went NaN at dp 1 mm took 24 GB and was killed). The
+// report names the first non-finite particle.
+TEST_F(StabilityCheck, NonFinitePositionsStopTheStepAndAreReported) {
+  const std::size_t n = sim_.particles().n_fluid;
+  sph::Particles state = rest_;
+  for (std::size_t i = n / 2; i < n; ++i) state.vx[i] = std::numeric_limits<double>::quiet_NaN();
+  sim_.restore(state, 0.25, 7, sim_.last_dt());
+  try {
+    sim_.step(1.0);
+    FAIL() << "the step went on with non-finite positions";
+  } catch (const sph::ParticlesSpreadTooFar& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+    const Instability bad = spread_too_far(sim_, e.what());
+    EXPECT_EQ(bad.particle, rest_.id[n / 2]);
+  }
+}
+
+// A collapse: 300 fluid particles within a tenth of a spacing of one point, eleven times the
+// crowd of a cell of the uniform fluid (27 at h = 1.5 dp). The grid stops before the lists are
+// built (sph::ParticlesCrowded), and the report names a particle of that cell.
+TEST_F(StabilityCheck, ACollapseStopsTheGridAndIsReported) {
+  sph::Particles state = rest_;
+  const std::size_t centre = middle_particle(state, height());
+  const double dp = sim_.constants().dp_m;
+  ASSERT_GT(state.n_fluid, 400u);
+  std::vector<std::size_t> crowd;
+  for (std::size_t i = 0; crowd.size() < 300 && i < state.n_fluid; ++i) {
+    if (i == centre) continue;
+    state.x[i] = state.x[centre] + 1e-3 * dp * double(crowd.size() % 10);
+    state.y[i] = state.y[centre] + 1e-3 * dp * double(crowd.size() / 10 % 10);
+    state.z[i] = state.z[centre] + 1e-3 * dp * double(crowd.size() / 100);
+    crowd.push_back(i);
+  }
+  try {
+    sim_.restore(state, 0.25, 7, sim_.last_dt());
+    FAIL() << "the grid took 300 particles in one cell";
+  } catch (const sph::ParticlesCrowded& e) {
+    const Instability bad = crowded(sim_, e);
+    EXPECT_NE(bad.what.find("crowded"), std::string::npos) << bad.what;
+    EXPECT_NEAR(bad.x_m, state.x[centre], 0.5 * dp);
+    EXPECT_NEAR(bad.y_m, state.y[centre], 0.5 * dp);
+  }
+}
+
 }  // namespace
 }  // namespace twinmix::run
