@@ -122,8 +122,8 @@ TEST(AdamiLayers, CoverTheRimsOfTheFacesBetweenStaggeredDiscs) {
 // the fluid) the solid's layers round the edge as quarter circles of their depth about it
 // (docs/physics.md, "Walls"). The side's rows end on the face's plane and the face's lattice ends
 // on the rim, so until 2026-12-22 nothing sampled those quarters: a point of the solid there lay
-// about 1.15 dp from the nearest wall particle (half the chord of a quarter circle of radius 1.5 dp),
-// where a lattice of dp leaves at most 0.87 dp, and fluid at dp 1 mm entered the solid there
+// up to 1.48 dp from the nearest wall particle (measured by this test on that sampling), where a
+// lattice of dp leaves at most 0.87 dp, and fluid at dp 1 mm entered the solid there
 // (docs/reliability.md). Every point of the solid between the first and the last layer under such a
 // rim must have a wall particle within 1 dp.
 TEST(AdamiLayers, FillTheSolidUnderTheCoveredRims) {
