@@ -21,6 +21,8 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
   const MinimumImage mi(list.domain());
   // Walls move with their rigid velocity (not the ghost one of the viscous term).
   const PairSource source = pair_source(ps, ps.vx, ps.vy, ps.vz, 0, fields);
+  PairSource fluid_source = source;  // the fluid neighbours: one mass for all, where it is so
+  fluid_source.uniform_m = float(ps.uniform_fluid_mass());
   const float half_dt = float(dt / 2);
   DiffusionPairConstants dc;
   if (diffusion) {
@@ -38,7 +40,7 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
       const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
       const IndexSpan fluid = list.fluid_of(a);
       const float hs_a = fields.hydrostatic_scale[a];
-      double sum = continuity_pairs_from(source, a, va, fluid.begin(), fluid.size(), mi, half_dt,
+      double sum = continuity_pairs_from(fluid_source, a, va, fluid.begin(), fluid.size(), mi, half_dt,
                                          k.kernel, dc, hs_a, batch);
       if constexpr (Walls::kDummyParticles) {  // dummies take part in (D1) with their extrapolated density
         const IndexSpan walls = list.walls_of(a);

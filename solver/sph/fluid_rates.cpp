@@ -26,7 +26,8 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
   prepare_pair_fields<Walls>(ps, k, fields);
   out.resize(ps.n_fluid);
   const MinimumImage mi(list.domain());
-  const PairSource fluid = pair_source(ps, ps.vx, ps.vy, ps.vz, 0, fields);
+  PairSource fluid = pair_source(ps, ps.vx, ps.vy, ps.vz, 0, fields);
+  fluid.uniform_m = float(ps.uniform_fluid_mass());  // no mass load where the fluid's is one
   // 4 mu mu / (mu + mu) = 2 mu for a single fluid.
   const MomentumPairConstants pc{k.kernel, k.viscosity,
                                  float(k.viscosity.pair_factor(k.mu_pa_s, k.mu_pa_s))};

@@ -257,7 +257,7 @@ void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool wit
 namespace {
 // Loads and momentum kernel in one loop (no batch in between): each pair's term as momentum_pairs
 // computes it, from the state directly.
-template <bool kPx, bool kPy, bool kPz>
+template <bool kUniformMass, bool kPx, bool kPy, bool kPz>
 __attribute__((always_inline)) inline void fused_momentum(const PairSource& src, std::size_t a, const double va[3],
                            const std::uint32_t* __restrict nb, std::size_t n,
                            const MinimumImage& image, float p_over_rho2_a, float inv_rho_a,
@@ -281,6 +281,7 @@ __attribute__((always_inline)) inline void fused_momentum(const PairSource& src,
   const std::size_t off = src.v_offset;
   const float h = float(k.kernel.h()), scale = float(k.kernel.gradient_scale());
   const float eta2 = float(k.viscosity.eta2_m2), visc_pair_factor = k.visc_pair_factor;
+  const float uniform_m = src.uniform_m;
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t j = nb[s];
@@ -290,7 +291,8 @@ __attribute__((always_inline)) inline void fused_momentum(const PairSource& src,
     const float dvx = float(vxa - vx[j - off]), dvy = float(vya - vy[j - off]), dvz = float(vza - vz[j - off]);
     const float v_dot_r = dvx * ex + dvy * ey + dvz * ez;
     const float pres = pressure_coefficient<float>(p_over_rho2_a, p2[j]);
-    const float coef = momentum_pair_coefficient(r2, v_dot_r, m[j], ir[j], pres, h, scale,
+    const float m_j = kUniformMass ? uniform_m : m[j];
+    const float coef = momentum_pair_coefficient(r2, v_dot_r, m_j, ir[j], pres, h, scale,
                                                  visc_pair_factor, inv_rho_a, eta2);
     tx[s] = coef * ex, ty[s] = coef * ey, tz[s] = coef * ez;
   }
@@ -303,15 +305,18 @@ void momentum_pairs_from(const PairSource& src, std::size_t a, const double va[3
                           const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
                           float p_over_rho2_a, float inv_rho_a, const MomentumPairConstants& k,
                           PairBatch& b, double acc[3]) {
-  if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {
-    return fused_momentum<false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
+  if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {  // the extruders
+    if (src.uniform_m > 0) {
+      return fused_momentum<true, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
+    }
+    return fused_momentum<false, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
   }
-  return fused_momentum<true, true, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
+  return fused_momentum<false, true, true, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
 }
 
 namespace {
 // Loads and continuity kernel in one loop, as fused_momentum.
-template <bool kDiffusion, bool kPx, bool kPy, bool kPz>
+template <bool kDiffusion, bool kHydrostatic, bool kUniformMass, bool kPx, bool kPy, bool kPz>
 __attribute__((always_inline)) inline double fused_continuity(
     const PairSource& src, std::size_t a, const double va[3], const std::uint32_t* __restrict nb,
     std::size_t n, const MinimumImage& image, float half_dt, const CubicSplineKernel& kernel,
@@ -337,6 +342,7 @@ __attribute__((always_inline)) inline double fused_continuity(
   const float support2 = float(kernel.support() * kernel.support());
   const float gx = d.hydrostatic[0], gy = d.hydrostatic[1], gz = d.hydrostatic[2];
   const float pair_factor = d.pair_factor;  // locals: read through d, GCC 12 left the loop scalar
+  const float uniform_m = src.uniform_m;
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t j = nb[s];
@@ -346,10 +352,12 @@ __attribute__((always_inline)) inline double fused_continuity(
     const float dvx = float(vxa - vx[j - off]), dvy = float(vya - vy[j - off]), dvz = float(vza - vz[j - off]);
     const float rx = ex - half_dt * dvx, ry = ey - half_dt * dvy, rz = ez - half_dt * dvz;
     const float F = cubic_spline_gradient_factor(std::sqrt(rx * rx + ry * ry + rz * rz), h, scale);
-    float rate = continuity_rate<float>(m[j], F, dvx * rx + dvy * ry + dvz * rz);
+    const float m_j = kUniformMass ? uniform_m : m[j];
+    float rate = continuity_rate<float>(m_j, F, dvx * rx + dvy * ry + dvz * rz);
     if constexpr (kDiffusion) {
-      const float rho_h = (gx * rx + gy * ry + gz * rz) * (0.5f * (hs_a + hs[j]));
-      rate += DensityDiffusionMolteni2009::rate<float>(pair_factor, m[j] * ir[j], float(rho_a - rho[j]), rho_h, F);
+      // Without a body force rho^H is 0 (the same bits as 0 times s): no load of s.
+      const float rho_h = kHydrostatic ? (gx * rx + gy * ry + gz * rz) * (0.5f * (hs_a + hs[j])) : 0.0f;
+      rate += DensityDiffusionMolteni2009::rate<float>(pair_factor, m_j * ir[j], float(rho_a - rho[j]), rho_h, F);
     }
     t[s] = r2 < support2 ? rate : 0.0f;  // the pairs within the support now, as the list's
   }
@@ -362,9 +370,16 @@ __attribute__((always_inline)) inline double continuity_on_axes(const PairSource
                                  float half_dt, const CubicSplineKernel& kernel,
                                  const DiffusionPairConstants& d, float hs_a, PairBatch& b) {
   if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {  // the extruders
-    return fused_continuity<kDiffusion, false, false, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
+    const bool hydrostatic = d.hydrostatic[0] != 0 || d.hydrostatic[1] != 0 || d.hydrostatic[2] != 0;
+    if (!hydrostatic && src.uniform_m > 0) {  // a full fill's fluid neighbours
+      return fused_continuity<kDiffusion, false, true, false, false, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
+    }
+    if (!hydrostatic) {
+      return fused_continuity<kDiffusion, false, false, false, false, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
+    }
+    return fused_continuity<kDiffusion, true, false, false, false, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
   }
-  return fused_continuity<kDiffusion, true, true, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
+  return fused_continuity<kDiffusion, true, false, true, true, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
 }
 }  // namespace
 
@@ -379,36 +394,60 @@ double continuity_pairs_from(const PairSource& src, std::size_t a, const double 
   return continuity_on_axes<false>(src, a, va, nb, n, mi, half_dt, kernel, diffusion, hs_a, b);
 }
 
-TWINMIX_PAIR_KERNEL
-WallSums wall_extrapolation_pairs(PairBatch& b, const CubicSplineKernel& kernel) {
-  const std::size_t n = b.n;
-  const float* dx = b.dx.data();
-  const float* dy = b.dy.data();
-  const float* dz = b.dz.data();
-  const float* r2 = b.r2.data();
-  const float* rho = b.rho.data();
-  float* p = b.p.data();  // overwritten with P W
-  float* vx = b.vx.data();  // overwritten with W v
-  float* vy = b.vy.data();
-  float* vz = b.vz.data();
-  float* W = b.m.data();
-  float* tx = b.tx.data();
-  float* ty = b.ty.data();
-  float* tz = b.tz.data();
+namespace {
+// Loads and extrapolation kernel in one loop, as fused_momentum.
+template <bool kPx, bool kPy, bool kPz>
+__attribute__((always_inline)) inline WallSums fused_wall_extrapolation(
+    const WallSource& src, std::size_t w, const std::uint32_t* __restrict nb, std::size_t n,
+    const MinimumImage& image, const CubicSplineKernel& kernel, PairBatch& b) {
+  b.resize(n);
+  const double* __restrict x = src.x;
+  const double* __restrict y = src.y;
+  const double* __restrict z = src.z;
+  const double* __restrict p = src.p;
+  const double* __restrict rho = src.rho;
+  const double* __restrict vx = src.vx;
+  const double* __restrict vy = src.vy;
+  const double* __restrict vz = src.vz;
+  float* __restrict W = b.m.data();
+  float* __restrict pw = b.p.data();
+  float* __restrict tx = b.tx.data();
+  float* __restrict ty = b.ty.data();
+  float* __restrict tz = b.tz.data();
+  float* __restrict wvx = b.vx.data();
+  float* __restrict wvy = b.vy.data();
+  float* __restrict wvz = b.vz.data();
+  const double period[3] = {image.period[0], image.period[1], image.period[2]};
+  const double half[3] = {image.half[0], image.half[1], image.half[2]};
+  const double xw = x[w], yw = y[w], zw = z[w];
   const float h = float(kernel.h()), sigma = float(kernel.sigma());
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
-    const float w = cubic_spline_value(std::sqrt(r2[s]), h, sigma);
-    const float rho_w = rho[s] * w;
-    W[s] = w, p[s] *= w;
-    tx[s] = rho_w * dx[s], ty[s] = rho_w * dy[s], tz[s] = rho_w * dz[s];
-    vx[s] *= w, vy[s] *= w, vz[s] *= w;
+    const std::uint32_t j = nb[s];
+    float ex, ey, ez;
+    pair_separation<kPx, kPy, kPz>(xw, yw, zw, x[j], y[j], z[j], period, half, ex, ey, ez);
+    const float wk = cubic_spline_value(std::sqrt(ex * ex + ey * ey + ez * ez), h, sigma);
+    const float rho_w = float(rho[j]) * wk;
+    W[s] = wk, pw[s] = float(p[j]) * wk;
+    tx[s] = rho_w * ex, ty[s] = rho_w * ey, tz[s] = rho_w * ez;
+    wvx[s] = float(vx[j]) * wk, wvy[s] = float(vy[j]) * wk, wvz[s] = float(vz[j]) * wk;
   }
   WallSums out;
-  out.w = lane_sum(W, n), out.pw = lane_sum(p, n);
+  out.w = lane_sum(W, n), out.pw = lane_sum(pw, n);
   out.rho_r_w[0] = lane_sum(tx, n), out.rho_r_w[1] = lane_sum(ty, n), out.rho_r_w[2] = lane_sum(tz, n);
-  out.v_w[0] = lane_sum(vx, n), out.v_w[1] = lane_sum(vy, n), out.v_w[2] = lane_sum(vz, n);
+  out.v_w[0] = lane_sum(wvx, n), out.v_w[1] = lane_sum(wvy, n), out.v_w[2] = lane_sum(wvz, n);
   return out;
+}
+}  // namespace
+
+TWINMIX_PAIR_KERNEL
+WallSums wall_extrapolation_pairs_from(const WallSource& src, std::size_t w, const std::uint32_t* nb,
+                                       std::size_t n, const MinimumImage& mi,
+                                       const CubicSplineKernel& kernel, PairBatch& b) {
+  if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {  // the extruders
+    return fused_wall_extrapolation<false, false, true>(src, w, nb, n, mi, kernel, b);
+  }
+  return fused_wall_extrapolation<true, true, true>(src, w, nb, n, mi, kernel, b);
 }
 
 }  // namespace twinmix::sph

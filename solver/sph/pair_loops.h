@@ -63,13 +63,15 @@ void load_field(const double* field, std::size_t offset, const std::uint32_t* nb
 
 // What the fused loaders read of each neighbour b: positions, a velocity (b's entry at
 // b - v_offset: the ghost velocity of a wall particle lives in a wall-only array) and the float
-// pair fields (PairFields): mass, P / rho^2, 1 / rho.
+// pair fields (PairFields): mass, P / rho^2, 1 / rho. Where every neighbour has the same mass
+// (the fluid of a scene), uniform_m holds it and the loops read no mass: one load a pair fewer.
 struct PairSource {
   const double *x, *y, *z;
   const double *vx, *vy, *vz;
   std::size_t v_offset;
   const double* rho;
   const float *m, *p2, *ir, *hs;
+  float uniform_m = 0;  // > 0: every m[b] equals it
 };
 // The constants of the momentum kernel.
 struct MomentumPairConstants {
@@ -105,11 +107,17 @@ double continuity_pairs_from(const PairSource& src, std::size_t a, const double 
                              const DiffusionPairConstants& diffusion, float hs_a, PairBatch& b);
 
 // The kernel-weighted sums of the Adami extrapolation of a wall particle (Adami et al. 2012, eq.
-// 27 and 22): sum W, sum P W, sum rho W r_wf, sum W v_f, from the batch's dx..r2, p, rho and vx..vz
-// (p and vx..vz are overwritten).
+// 27 and 22) over the fluid neighbours nb[0..n) of wall particle w: sum W, sum P W, sum rho W r_wf,
+// sum W v_f. Loads and kernel in one loop (b: scratch).
 struct WallSums {
   double w = 0, pw = 0, rho_r_w[3] = {0, 0, 0}, v_w[3] = {0, 0, 0};
 };
-WallSums wall_extrapolation_pairs(PairBatch& b, const CubicSplineKernel& kernel);
+// What the extrapolation reads of each fluid neighbour: position, pressure, density, velocity.
+struct WallSource {
+  const double *x, *y, *z, *p, *rho, *vx, *vy, *vz;
+};
+WallSums wall_extrapolation_pairs_from(const WallSource& src, std::size_t w, const std::uint32_t* nb,
+                                       std::size_t n, const MinimumImage& mi,
+                                       const CubicSplineKernel& kernel, PairBatch& b);
 
 }  // namespace twinmix::sph

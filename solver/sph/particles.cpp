@@ -36,6 +36,14 @@ void Particles::finalise() {
   svx.assign(nw, 0), svy.assign(nw, 0), svz.assign(nw, 0);
 }
 
+double Particles::uniform_fluid_mass() const {
+  if (n_fluid == 0) return 0;
+  for (std::size_t i = 1; i < n_fluid; ++i) {
+    if (mass[i] != mass[0]) return 0;
+  }
+  return mass[0];
+}
+
 void Particles::reorder_fluid(const std::vector<std::uint32_t>& old_index) {
   auto permute = [&](auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;

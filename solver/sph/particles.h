@@ -35,6 +35,8 @@ struct Particles {
   std::size_t size() const { return x.size(); }
   std::size_t n_wall() const { return size() - n_fluid; }
   bool is_fluid(std::size_t i) const { return i < n_fluid; }
+  // The mass every fluid particle has, or 0 where they differ (or there is no fluid).
+  double uniform_fluid_mass() const;
 
   void add_fluid(double px, double py, double pz, double m, double density);
   // depth_m: how far below the wall surface the particle sits, along its normal (0 on the surface).

@@ -8,6 +8,8 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
   const std::size_t nw = ps.n_wall();
   const Eigen::Vector3d g = k.body_force_m_s2;
   const MinimumImage mi(list.domain());
+  const WallSource source{ps.x.data(), ps.y.data(), ps.z.data(), ps.p.data(), ps.rho.data(),
+                          ps.vx.data(), ps.vy.data(), ps.vz.data()};
 #pragma omp parallel
   {
     PairBatch batch;
@@ -18,11 +20,7 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
     for (std::size_t w = 0; w < nw; ++w) {
       const std::size_t i = ps.n_fluid + w;
       const IndexSpan nb = list.fluid_of(i);
-      load_separations(ps, i, nb, mi, batch);
-      load_field(ps.p, 0, nb, batch.p), load_field(ps.rho, 0, nb, batch.rho);
-      load_field(ps.vx, 0, nb, batch.vx), load_field(ps.vy, 0, nb, batch.vy);
-      load_field(ps.vz, 0, nb, batch.vz);
-      const WallSums sum = wall_extrapolation_pairs(batch, k.kernel);
+      const WallSums sum = wall_extrapolation_pairs_from(source, i, nb.begin(), nb.size(), mi, k.kernel, batch);
       if (sum.w <= 0) {  // no fluid near: a neutral wall particle
         ps.p[i] = 0;
         ps.rho[i] = k.rho0_kg_m3;

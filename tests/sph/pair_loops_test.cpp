@@ -29,22 +29,33 @@ scene::Scene scene_with(const std::string& wall_model) {
   return r.scene;
 }
 
-// Fluid on a jittered lattice above three layers of wall particles (y < 0), periodic in x and z;
-// the wall is one body rotating about the z axis through a point below it, mid-spin-up (so it
-// has velocity and acceleration). Random fluid velocities and densities.
-sph::Setup fluid_beside_a_rotating_wall() {
+// Which of the loops' specialisations a case reaches: the extruders' box is periodic along z
+// only, a full fill has no body force (no hydrostatic part in (D1)), and a scene's fluid
+// particles share one mass (no mass load).
+struct Case {
+  bool periodic_x = true;
+  bool gravity = true;
+  bool unequal_masses = false;
+};
+
+// Fluid on a jittered lattice above three layers of wall particles (y < 0), periodic in z (and x
+// unless the case says not); the wall is one body rotating about the z axis through a point below
+// it, mid-spin-up (so it has velocity and acceleration). Random fluid velocities and densities
+// (and masses, within 5 %, where the case asks).
+sph::Setup fluid_beside_a_rotating_wall(const Case& c) {
   sph::Setup s;
   s.domain.lo = {0, -4 * kDp, 0};
   s.domain.hi = {kNx * kDp, 0, kNz * kDp};
-  s.domain.periodic = {true, false, true};
+  s.domain.periodic = {c.periodic_x, false, true};
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   const double m = kRho0 * kDp * kDp * kDp;
   for (int k = 0; k < kNz; ++k)
     for (int j = 0; j < kNy; ++j)
       for (int i = 0; i < kNx; ++i) {
+        const double m_i = c.unequal_masses ? m * (1 + 0.05 * u(rng)) : m;
         s.particles.add_fluid((i + 0.5 + 0.2 * u(rng)) * kDp, (j + 0.5 + 0.2 * u(rng)) * kDp,
-                              (k + 0.5 + 0.2 * u(rng)) * kDp, m, kRho0 * (1 + 0.01 * u(rng)));
+                              (k + 0.5 + 0.2 * u(rng)) * kDp, m_i, kRho0 * (1 + 0.01 * u(rng)));
         const std::size_t a = s.particles.size() - 1;
         s.particles.vx[a] = 0.05 * u(rng), s.particles.vy[a] = 0.05 * u(rng);
         s.particles.vz[a] = 0.05 * u(rng);
@@ -59,7 +70,7 @@ sph::Setup fluid_beside_a_rotating_wall() {
   body.axis_point = Eigen::Vector3d(0.5 * kNx * kDp, -0.05, 0);
   body.omega_rad_s = 2, body.spin_up_s = 1;
   s.bodies.push_back(body);
-  s.body_force_m_s2 = Eigen::Vector3d(0, -9.81, 0);
+  s.body_force_m_s2 = Eigen::Vector3d(0, c.gravity ? -9.81 : 0, 0);
   s.max_speed_m_s = 0.1;
   return s;
 }
@@ -76,19 +87,20 @@ struct Prepared {
 };
 
 // The state the step's passes see: walls placed at t, pressure from density.
-Prepared prepared(const std::string& wall_model) {
-  sph::Setup s = fluid_beside_a_rotating_wall();
+Prepared prepared(const std::string& wall_model, const Case& c = {}) {
+  sph::Setup s = fluid_beside_a_rotating_wall(c);
   sph::Constants k = sph::derive_constants(scene_with(wall_model), s);
   EXPECT_GT(k.density_diffusion.delta, 0);  // the default: (D1) is part of the rates checked
-  EXPECT_GT(k.hydrostatic_density_gradient_kg_m4.norm(), 0);
+  EXPECT_EQ(k.hydrostatic_density_gradient_kg_m4.norm() > 0, c.gravity);
+  EXPECT_EQ(s.particles.uniform_fluid_mass() > 0, !c.unequal_masses);
   Prepared p{std::move(s), k};
   sph::move_walls(p.setup.particles, p.setup.bodies, p.setup.domain, 0.4);
   sph::update_pressure(p.setup.particles, p.k);
   return p;
 }
 
-void expect_rates_match_brute_force(const std::string& wall_model) {
-  Prepared p = prepared(wall_model);
+void expect_rates_match_brute_force(const std::string& wall_model, const Case& c = {}) {
+  Prepared p = prepared(wall_model, c);
   sph::Particles& ps = p.setup.particles;
   const sph::Constants& k = p.k;
   const bool adami = k.wall_model == sph::WallModel::Adami2012;
@@ -175,6 +187,19 @@ TEST(PairLoops, RatesMatchABruteForceSumBesideARotatingAdamiWall) {
 
 TEST(PairLoops, RatesMatchABruteForceSumBesideTheSingleLayerWall) {
   expect_rates_match_brute_force("monaghan");
+}
+
+// The extruders' loops: periodic along z only, with and without a body force, one fluid mass or
+// several.
+TEST(PairLoops, RatesMatchABruteForceSumOnTheExtrudersAxes) {
+  for (const bool gravity : {true, false}) {
+    for (const bool unequal : {false, true}) {
+      SCOPED_TRACE(std::string(gravity ? "with" : "without") + " gravity, " +
+                   (unequal ? "unequal" : "equal") + " masses");
+      expect_rates_match_brute_force("adami", Case{false, gravity, unequal});
+    }
+  }
+  expect_rates_match_brute_force("monaghan", Case{false, false, false});
 }
 
 // The list holds every pair within the radius, each once, and (for the periodic image) the
