@@ -188,6 +188,10 @@ Resolution resolve(const json& user) {
   if (g.element == Element::Annulus && !(g.outer_radius_mm > g.inner_radius_mm)) {
     out.errors.push_back({"geometry.outer_radius_mm", "must exceed geometry.inner_radius_mm"});
   }
+  if (out.scene.wall.model != WallModel::Adami2012 && out.scene.wall.background_pressure_over_b > 0) {
+    out.errors.push_back({"wall.background_pressure_over_b",
+                          "acts in the pairs of the Adami walls' dummies: needs wall.model \"adami\""});
+  }
   check_snapshot_times(out.scene, out.errors);
   return out;
 }

@@ -46,6 +46,7 @@ Constants derive_constants(const scene::Scene& scene, const Setup& setup) {
       scene.wall.model,
       scene.physics.density_filter_every_steps,
       scene.wall.push_out,
+      WallBackgroundPressure{scene.wall.background_pressure_over_b * rho0 * c * c / EquationOfStateCole{rho0, c}.gamma},
       DensityDiffusionMolteni2009{scene.physics.density_diffusion_delta},
       CubicSplineKernel(h),
       EquationOfStateCole{rho0, c},

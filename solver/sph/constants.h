@@ -9,6 +9,7 @@
 #include "solver/sph/kernel_cubic_spline.h"
 #include "solver/sph/setup.h"
 #include "solver/sph/terms.h"
+#include "solver/sph/wall_background_pressure.h"
 
 namespace twinmix::sph {
 
@@ -31,6 +32,7 @@ struct Constants {
   WallModel wall_model;
   int density_filter_every_steps;  // Shepard filter of the density every N steps; 0 = none
   bool wall_push_out;              // push_fluid_out_of_walls() every step
+  WallBackgroundPressure wall_background;  // eq. (W1) in the Adami walls' pressure pairs
   DensityDiffusionMolteni2009 density_diffusion;
   CubicSplineKernel kernel;
   EquationOfStateCole eos;

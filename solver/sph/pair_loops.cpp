@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/sph/wall_background_pressure.h"
+
 // Three clones of each kernel, chosen once at load time by the CPU (GCC and clang function
 // multi-versioning): AVX-512 (x86-64-v4, 16 floats a vector), AVX2 (x86-64-v3, 8 floats) and the
 // x86-64 baseline (SSE2, 4 floats), rounding alike (compiled with -ffp-contract=off).
@@ -257,11 +259,11 @@ void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool wit
 namespace {
 // Loads and momentum kernel in one loop (no batch in between): each pair's term as momentum_pairs
 // computes it, from the state directly.
-template <bool kUniformMass, bool kPx, bool kPy, bool kPz>
+template <bool kUniformMass, bool kWallBackground, bool kPx, bool kPy, bool kPz>
 __attribute__((always_inline)) inline void fused_momentum(const PairSource& src, std::size_t a, const double va[3],
                            const std::uint32_t* __restrict nb, std::size_t n,
                            const MinimumImage& image, float p_over_rho2_a, float inv_rho_a,
-                           const MomentumPairConstants& k, PairBatch& b, double acc[3]) {
+                           const MomentumPairConstants& k, PairBatch& b, double acc[3], float chi) {
   b.resize(n);
   const double* __restrict x = src.x;
   const double* __restrict y = src.y;
@@ -290,7 +292,8 @@ __attribute__((always_inline)) inline void fused_momentum(const PairSource& src,
     const float r2 = ex * ex + ey * ey + ez * ez;
     const float dvx = float(vxa - vx[j - off]), dvy = float(vya - vy[j - off]), dvz = float(vza - vz[j - off]);
     const float v_dot_r = dvx * ex + dvy * ey + dvz * ez;
-    const float pres = pressure_coefficient<float>(p_over_rho2_a, p2[j]);
+    float pres = pressure_coefficient<float>(p_over_rho2_a, p2[j]);
+    if constexpr (kWallBackground) pres += WallBackgroundPressure::coefficient<float>(chi, inv_rho_a, ir[j]);
     const float m_j = kUniformMass ? uniform_m : m[j];
     const float coef = momentum_pair_coefficient(r2, v_dot_r, m_j, ir[j], pres, h, scale,
                                                  visc_pair_factor, inv_rho_a, eta2);
@@ -304,14 +307,20 @@ TWINMIX_PAIR_KERNEL
 void momentum_pairs_from(const PairSource& src, std::size_t a, const double va[3],
                           const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
                           float p_over_rho2_a, float inv_rho_a, const MomentumPairConstants& k,
-                          PairBatch& b, double acc[3]) {
+                          PairBatch& b, double acc[3], float wall_chi_pa) {
   if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {  // the extruders
-    if (src.uniform_m > 0) {
-      return fused_momentum<true, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
+    if (wall_chi_pa > 0) {
+      return fused_momentum<false, true, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, wall_chi_pa);
     }
-    return fused_momentum<false, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
+    if (src.uniform_m > 0) {
+      return fused_momentum<true, false, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, 0.0f);
+    }
+    return fused_momentum<false, false, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, 0.0f);
   }
-  return fused_momentum<false, true, true, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc);
+  if (wall_chi_pa > 0) {
+    return fused_momentum<false, true, true, true, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, wall_chi_pa);
+  }
+  return fused_momentum<false, false, true, true, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, 0.0f);
 }
 
 namespace {

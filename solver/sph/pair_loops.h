@@ -85,11 +85,12 @@ void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool wit
                     const MomentumPairConstants& k, double acc[3]);
 
 // Pressure and Cleary viscosity, eq. (6), of a's neighbours nb[0..n) read from src (v_b at
-// b - src.v_offset): adds to acc[3]. Loads and kernel in one loop (b: scratch).
+// b - src.v_offset): adds to acc[3]. Loads and kernel in one loop (b: scratch). With wall_chi_pa
+// > 0 (Adami walls' pairs) the wall background pressure of eq. (W1) too.
 void momentum_pairs_from(const PairSource& src, std::size_t a, const double va[3],
                           const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
                           float p_over_rho2_a, float inv_rho_a, const MomentumPairConstants& k,
-                          PairBatch& b, double acc[3]);
+                          PairBatch& b, double acc[3], float wall_chi_pa = 0);
 
 // The constants of the density diffusion (D1) in the continuity kernel; pair_factor 0 = none.
 struct DiffusionPairConstants {

@@ -42,13 +42,13 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
 
 void WallsAdami2012::momentum(const Particles& ps, std::size_t a, IndexSpan walls,
                               const PairFields& f, const MinimumImage& mi,
-                              const MomentumPairConstants& pc, const Constants&, PairBatch& batch,
+                              const MomentumPairConstants& pc, const Constants& k, PairBatch& batch,
                               double acc[3]) {
   // Against the ghost velocity of each wall particle (a wall-only array).
   const PairSource source = pair_source(ps, ps.ux, ps.uy, ps.uz, ps.n_fluid, f);
   const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
   momentum_pairs_from(source, a, va, walls.begin(), walls.size(), mi, f.p_over_rho2[a], f.inv_rho[a],
-                      pc, batch, acc);
+                      pc, batch, acc, float(k.wall_background.chi_pa));  // eq. (W1) where on
 }
 
 }  // namespace twinmix::sph

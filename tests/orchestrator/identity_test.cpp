@@ -68,7 +68,10 @@ TEST(RunId, ChangesWithAnyValueAndWithTheModelVersion) {
 // commit 344fe97): a refactoring that changes no run changes none of them. The study and run ids
 // of this build are pinned too: they changed with the model version twinmix-sph-4 (the viscous
 // bound on the sound speed, docs/physics.md) and again with twinmix-sph-5 (the dummy layers
-// under covered rims), and a change of them without a change of model version is a defect.
+// under covered rims), and a change of them without a change of model version is a defect. The
+// one exception: a new scene parameter is part of every resolved scene, so the scene's
+// wall.background_pressure_over_b (2026-12-22, default 0: the same results, the goldens' fields
+// unchanged) changed every run id here, the twinmix-sph-3 ones too, and no study id.
 TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
   struct Known {
     const char* file;
@@ -80,12 +83,12 @@ TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
   const Known known[] = {
       // fig09's study id changed on 2026-12-22 with its file (the tier fine_30s added, push-out
       // in the fine tiers: a study's id covers its whole file); its smoke runs did not.
-      {"studies/fig09.json", "smoke", "83b5e4c59d2b3703", {"a7bc0c3b7ff40368", "a7cd7690fa4bdd78"},
-       {"49833974bdde09f6", "984802bd6e04ee40"}},
-      {"studies/fig15.json", "", "e7fe388161bd3e0c", {"c8a86ad19ed0f104", "8a4fcf65bf681fb4"},
-       {"b9f37b1506acf52f", "8a78f29e834fa680"}},
-      {"studies/demo.json", "", "c427fee9666ebc25", {"d61599bfd29d3c85", "04dc421e3ecb91a3"},
-       {"82bfdf409522d4ca", "dbebfed2a81b73f2"}}};
+      {"studies/fig09.json", "smoke", "83b5e4c59d2b3703", {"25a8eaeda8a7e964", "d1c0b2c18f6b5010"},
+       {"3aeea41b7d18d579", "38c546d59bf115a5"}},
+      {"studies/fig15.json", "", "e7fe388161bd3e0c", {"6e45bf7cbf3d99a5", "c7016111c3bd3619"},
+       {"94a662bc392156e9", "90d27074499c221e"}},
+      {"studies/demo.json", "", "c427fee9666ebc25", {"82e465a7130380d7", "382c15fcc113583b"},
+       {"068df28d7a544db6", "994e5b3465b55315"}}};
   ASSERT_STREQ(TWINMIX_MODEL_VERSION, "twinmix-sph-5") << "a new model version pins new ids here";
   for (const Known& k : known) {
     std::ifstream in(std::string(TWINMIX_SOURCE_DIR) + "/" + k.file);

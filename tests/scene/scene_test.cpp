@@ -57,6 +57,16 @@ TEST(Scene, SectionsAreChecked) {
   EXPECT_NE(all.find("geometry.sections[0].pitch: unknown key"), std::string::npos) << all;
 }
 
+// The wall background pressure acts in the Adami dummies' pairs: with the single layer it is
+// refused, naming the field, rather than ignored.
+TEST(Scene, TheWallBackgroundPressureNeedsTheAdamiWalls) {
+  const Resolution single = resolve({{"wall", {{"model", "monaghan"}, {"background_pressure_over_b", 0.07}}}});
+  ASSERT_EQ(single.errors.size(), 1u) << format_errors(single.errors);
+  EXPECT_EQ(single.errors[0].path, "wall.background_pressure_over_b");
+  EXPECT_TRUE(resolve({{"wall", {{"model", "adami"}, {"background_pressure_over_b", 0.07}}}}).ok());
+  EXPECT_TRUE(resolve({{"wall", {{"model", "monaghan"}}}}).ok());
+}
+
 TEST(Scene, MarkdownTableListsEveryParameter) {
   const std::string md = parameters_markdown();
   for (const auto& p : parameters()) EXPECT_NE(md.find("`" + p.path + "`"), std::string::npos);

@@ -19,9 +19,11 @@ namespace {
 constexpr double kDp = 1e-3, kRho0 = 1000;
 constexpr int kNx = 8, kNy = 6, kNz = 8;
 
-scene::Scene scene_with(const std::string& wall_model) {
+scene::Scene scene_with(const std::string& wall_model, double background_over_b = 0) {
+  nlohmann::json wall = {{"model", wall_model}};
+  if (background_over_b > 0) wall["background_pressure_over_b"] = background_over_b;
   const nlohmann::json user = {{"geometry", {{"element", "channel"}}},
-                               {"wall", {{"model", wall_model}}},
+                               {"wall", wall},
                                {"fluid", {{"viscosity_pa_s", 0.05}}},
                                {"resolution", {{"dp_mm", kDp * 1e3}}}};
   const scene::Resolution r = scene::resolve(user);
@@ -36,6 +38,7 @@ struct Case {
   bool periodic_x = true;
   bool gravity = true;
   bool unequal_masses = false;
+  double wall_background_over_b = 0;  // eq. (W1) in the Adami walls' pairs where > 0
 };
 
 // Fluid on a jittered lattice above three layers of wall particles (y < 0), periodic in z (and x
@@ -89,7 +92,8 @@ struct Prepared {
 // The state the step's passes see: walls placed at t, pressure from density.
 Prepared prepared(const std::string& wall_model, const Case& c = {}) {
   sph::Setup s = fluid_beside_a_rotating_wall(c);
-  sph::Constants k = sph::derive_constants(scene_with(wall_model), s);
+  sph::Constants k = sph::derive_constants(scene_with(wall_model, c.wall_background_over_b), s);
+  EXPECT_EQ(k.wall_background.on(), c.wall_background_over_b > 0);
   EXPECT_GT(k.density_diffusion.delta, 0);  // the default: (D1) is part of the rates checked
   EXPECT_EQ(k.hydrostatic_density_gradient_kg_m4.norm() > 0, c.gravity);
   EXPECT_EQ(s.particles.uniform_fluid_mass() > 0, !c.unequal_masses);
@@ -165,6 +169,9 @@ void expect_rates_match_brute_force(const std::string& wall_model, const Case& c
         const Vec3 u_ab = wall ? Vec3(velocity(ps, a) - Vec3(ps.ux[w], ps.uy[w], ps.uz[w])) : v_ab;
         term = sph::pressure_acceleration(m_b, ps.p[a], ps.rho[a], ps.p[b], ps.rho[b], r, F) +
                k.viscosity.acceleration(m_b, mu, ps.rho[a], mu, ps.rho[b], u_ab, r, r.squaredNorm(), F);
+        if (wall) {  // eq. (W1)
+          term += m_b * F * sph::WallBackgroundPressure::coefficient(k.wall_background.chi_pa, 1 / ps.rho[a], 1 / ps.rho[b]) * r;
+        }
       } else {
         term = k.viscosity.acceleration(ps.mass[b], mu, ps.rho[a], mu, k.rho0_kg_m3, v_ab, r,
                                         r.squaredNorm(), F) +
@@ -200,6 +207,14 @@ TEST(PairLoops, RatesMatchABruteForceSumOnTheExtrudersAxes) {
     }
   }
   expect_rates_match_brute_force("monaghan", Case{false, false, false});
+}
+
+// The wall background pressure of eq. (W1), on both kinds of axes.
+TEST(PairLoops, RatesWithTheWallBackgroundPressureMatchABruteForceSum) {
+  for (const bool periodic_x : {true, false}) {
+    SCOPED_TRACE(periodic_x ? "periodic in x and z" : "periodic in z");
+    expect_rates_match_brute_force("adami", Case{periodic_x, false, false, 0.2});
+  }
 }
 
 // The list holds every pair within the radius, each once, and (for the periodic image) the
