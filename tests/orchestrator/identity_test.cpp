@@ -82,8 +82,10 @@ TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
   };
   const Known known[] = {
       // fig09's study id changed on 2026-12-22 with its file (the tier fine_30s added, push-out
-      // in the fine tiers: a study's id covers its whole file); its smoke runs did not.
-      {"studies/fig09.json", "smoke", "83b5e4c59d2b3703", {"25a8eaeda8a7e964", "d1c0b2c18f6b5010"},
+      // in the fine tiers; then the wall background pressure and V = 3 omega R_t in place of the
+      // push-out, and the tier fine_10s: a study's id covers its whole file); its smoke runs did
+      // not.
+      {"studies/fig09.json", "smoke", "6f4c4e120106e836", {"25a8eaeda8a7e964", "d1c0b2c18f6b5010"},
        {"3aeea41b7d18d579", "38c546d59bf115a5"}},
       {"studies/fig15.json", "", "e7fe388161bd3e0c", {"6e45bf7cbf3d99a5", "c7016111c3bd3619"},
        {"94a662bc392156e9", "90d27074499c221e"}},
