@@ -26,7 +26,7 @@ void PairBatch::resize(std::size_t count) {
   n = count;
   if (dx.size() >= count) return;
   const std::size_t c = std::max<std::size_t>(2 * count, 256);
-  for (auto* v : {&dx, &dy, &dz, &r2, &dvx, &dvy, &dvz, &m, &p2, &ir, &p, &rho, &drho, &hs, &vx, &vy, &vz, &tx, &ty, &tz}) v->resize(c);
+  for (auto* v : {&dx, &dy, &dz, &r2, &dvx, &dvy, &dvz, &m, &p2, &ir, &p, &vx, &vy, &vz, &tx, &ty, &tz}) v->resize(c);
 }
 
 namespace {

@@ -26,9 +26,8 @@ struct PairBatch {
   std::vector<float> dvx, dvy, dvz;   // v_a - v_b (momentum: b's viscous velocity)
   std::vector<float> m;               // m_b (a dummy wall particle: its mass at its density)
   std::vector<float> p2, ir;          // P_b / rho_b^2, 1 / rho_b
-  std::vector<float> p, rho;          // P_b, rho_b (the wall extrapolation)
-  std::vector<float> drho, hs;        // rho_a - rho_b and s_b (the density diffusion)
-  std::vector<float> vx, vy, vz;      // v_b (the wall extrapolation)
+  std::vector<float> p;               // the wall extrapolation's P_b W
+  std::vector<float> vx, vy, vz;      // the wall extrapolation's W v_b
   std::vector<float> tx, ty, tz;      // scratch: each pair's term, summed in double after
   std::size_t n = 0;
   void resize(std::size_t count);
