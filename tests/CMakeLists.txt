@@ -3,7 +3,7 @@ include(GoogleTest)
 function(twinmix_test_binary area)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   # Registered on its own below (label slow).
-  list(FILTER sources EXCLUDE REGEX "/reliability/extreme_cases_test\\.cpp$")
+  list(FILTER sources EXCLUDE REGEX "/reliability/(extreme_cases|still_pool)_test\\.cpp$")
   if(sources)
     add_executable(${area}_tests ${sources})
     target_link_libraries(${area}_tests PRIVATE ${ARGN} GTest::gtest_main)
@@ -71,7 +71,9 @@ twinmix_test_binary(reliability twinmix_orchestrator)
 # The stiff and extreme cases of the extruder through the real solver (about a minute of one core
 # each; docs/reliability.md, "Stiff and extreme cases"), labelled slow: the sanitizer pass leaves
 # them out.
-add_executable(extreme_cases_tests reliability/extreme_cases_test.cpp)
+# The still pool of water (issue 20, docs/reliability.md) is one more such run, 5 s at dp 3 mm.
+add_executable(extreme_cases_tests reliability/extreme_cases_test.cpp
+                                   reliability/still_pool_test.cpp)
 target_link_libraries(extreme_cases_tests PRIVATE twinmix_run GTest::gtest_main)
 gtest_discover_tests(extreme_cases_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS slow TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)

@@ -53,6 +53,12 @@ Section extruder_section(const geometry::ExtruderGeometry& g) {
   return s;
 }
 
+// The simulated time a run steps through: its end time, and before t = 0 the settled start of a
+// free surface (resolution.settle_s).
+double stepped_time_s(const scene::Scene& scene, bool free_surface) {
+  return scene.time.end_s + (free_surface ? scene.resolution.settle_s : 0);
+}
+
 }  // namespace
 
 RunEstimate estimate(const scene::Scene& scene) {
@@ -88,7 +94,8 @@ RunEstimate estimate(const scene::Scene& scene) {
   e.memory_bytes = e.memory_of_particles();
   const sph::Constants k = sph::derive_constants(scene, flow);
   e.time_step_s = sph::courant_time_step_s(k, k.rho0_kg_m3);
-  e.steps = e.time_step_s > 0 ? std::ceil(scene.time.end_s / e.time_step_s) : 0;
+  const bool free_surface = scene::is_extruder(geo.element) && scene.fluid.fill_fraction < 1;
+  e.steps = e.time_step_s > 0 ? std::ceil(stepped_time_s(scene, free_surface) / e.time_step_s) : 0;
   return e;
 }
 
@@ -102,7 +109,7 @@ RunEstimate estimate_built(const scene::Scene& scene) {
   e.wall_particles = double(setup.particles.n_wall());
   e.memory_bytes = e.memory_of_particles();
   e.time_step_s = sph::stable_time_step(setup.particles, sph::derive_constants(scene, setup));
-  e.steps = e.time_step_s > 0 ? std::ceil(scene.time.end_s / e.time_step_s) : 0;
+  e.steps = e.time_step_s > 0 ? std::ceil(stepped_time_s(scene, setup.free_surface) / e.time_step_s) : 0;
   return e;
 }
 

@@ -23,6 +23,11 @@ using nlohmann::json;
 // is one pass over the fluid, about 1 % of a step.
 constexpr std::size_t kStabilityCheckEverySteps = 50;
 
+// The settled start's damping time (resolution.settle_s, docs/physics.md): about sqrt(H / g),
+// the time gravity waves take over a pool of the paper's depths (H = 12.75-40 mm: 0.036-0.064 s),
+// so that its sloshing is damped near critically and gone within a second.
+constexpr double kSettleDamping_s = 0.05;
+
 void write_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
@@ -70,6 +75,11 @@ RunResult run_scene(const scene::Scene& scene, const Options& options) {
                                       std::int64_t(sim.particles().n_wall())};
     result.constants = SolverConstants{sim.constants().h_m, sim.constants().c_m_s,
                                        sim.constants().max_speed_m_s, sim.constants().viscosity.xi};
+    if (sim.setup().free_surface && scene.resolution.settle_s > 0) {
+      const std::size_t steps = sim.settle(scene.resolution.settle_s, kSettleDamping_s);
+      result.diagnostics["settled_start"] = {
+          {"settle_s", scene.resolution.settle_s}, {"damping_s", kSettleDamping_s}, {"steps", steps}};
+    }
     // The exact geometry decides what the wall particles flag as inside a solid (extruders).
     std::optional<geometry::ExtruderGeometry> extruder;
     ExactDepth exact_depth;

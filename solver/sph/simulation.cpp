@@ -35,10 +35,38 @@ Simulation::Simulation(const scene::Scene& scene, Setup setup)
 void Simulation::step(double t_stop) {
   double dt = stable_time_step(particles_, constants_);
   if (time_s_ + dt > t_stop) dt = t_stop - time_s_;
+  const double t_next = time_s_ + dt >= t_stop ? t_stop : time_s_ + dt;
+  advance(dt, t_next);
+  time_s_ = t_next;
+  ++steps_;
+}
+
+std::size_t Simulation::settle(double duration_s, double damping_s) {
+  hold_walls_still(particles_);
+  std::size_t taken = 0;
+  for (double t = 0; t < duration_s; ++taken) {
+    double dt = stable_time_step(particles_, constants_);
+    if (t + dt > duration_s) dt = duration_s - t;
+    advance(dt, std::nullopt);
+    scale_fluid_velocity(std::exp(-dt / damping_s));
+    t = t + dt >= duration_s ? duration_s : t + dt;
+    ++steps_;  // the neighbour grid's re-sort and the filter keep their cadence
+  }
+  scale_fluid_velocity(0);
+  time_s_ = 0, steps_ = 0, last_dt_ = 0;
+  move_walls(particles_, setup_.bodies, setup_.domain, 0);
+  find_neighbours();
+  update_pressure(particles_, constants_);
+  evaluate_accelerations();
+  particles_.ax.swap(new_rates_.ax), particles_.ay.swap(new_rates_.ay);
+  particles_.az.swap(new_rates_.az);
+  return taken;
+}
+
+void Simulation::advance(double dt, std::optional<double> wall_time_s) {
   kick(dt / 2);
   drift(dt);
-  time_s_ = time_s_ + dt >= t_stop ? t_stop : time_s_ + dt;
-  move_walls(particles_, setup_.bodies, setup_.domain, time_s_);
+  if (wall_time_s) move_walls(particles_, setup_.bodies, setup_.domain, *wall_time_s);
   find_neighbours();
   if (constants_.wall_push_out &&
       push_fluid_out_of_walls(particles_, neighbours_, constants_.dp_m) > 0) {
@@ -51,7 +79,6 @@ void Simulation::step(double t_stop) {
   evaluate_accelerations();
   correct(dt / 2);
   last_dt_ = dt;
-  ++steps_;
 }
 
 void Simulation::restore(Particles state, double time_s, std::size_t steps, double last_dt) {
@@ -116,6 +143,12 @@ void Simulation::kick(double dt) {
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
     ps.vx[i] += dt * ps.ax[i], ps.vy[i] += dt * ps.ay[i], ps.vz[i] += dt * ps.az[i];
   }
+}
+
+void Simulation::scale_fluid_velocity(double factor) {
+  Particles& ps = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < ps.n_fluid; ++i) ps.vx[i] *= factor, ps.vy[i] *= factor, ps.vz[i] *= factor;
 }
 
 void Simulation::drift(double dt) {

@@ -1,6 +1,8 @@
 // One SPH run: the particle state and the time step of the paper's formulation.
 #pragma once
 
+#include <optional>
+
 #include <string>
 
 #include "solver/scene/scene.h"
@@ -18,6 +20,12 @@ class Simulation {
 
   // Advances one time step, never past t_stop (so outputs fall on exact times).
   void step(double t_stop);
+
+  // The settled start (docs/physics.md): before t = 0 the fluid moves under its own forces for
+  // duration_s, the walls held at rest where they are at t = 0 and the fluid's velocity damped
+  // by exp(-dt / damping_s) each step; then the fluid is put at rest and the clock at t = 0,
+  // step 0, with the walls as at t = 0. Returns the steps it took.
+  std::size_t settle(double duration_s, double damping_s);
 
   // Continues from a saved state of the same scene (a checkpoint, solver/io/checkpoint.h): the
   // particles as they were after step `steps` at time_s. Throws std::invalid_argument when an
@@ -39,6 +47,8 @@ class Simulation {
 
  private:
   // The grid and the step's neighbour list at the current positions (fluid re-sorted now and then).
+  // One step of length dt; the walls are placed at wall_time_s (none: they stay where they are).
+  void advance(double dt, std::optional<double> wall_time_s);
   void find_neighbours();
   void build_neighbour_list();  // the grid and the list at the current positions
   void integrate_density(double dt);    // continuity (3) with the half-step velocity
@@ -49,7 +59,8 @@ class Simulation {
   }
   void evaluate_accelerations();        // walls (adami) -> momentum (6)
   void kick(double dt);                 // v += dt a (fluid)
-  void drift(double dt);  // x += dt v (fluid), wrapped into the periodic box
+  void drift(double dt);
+  void scale_fluid_velocity(double factor);  // v *= factor (fluid)  // x += dt v (fluid), wrapped into the periodic box
   void correct(double half_dt);
   // Stores the fluid in cell order so that neighbours are near in memory; particles keep their id.
   void sort_fluid_by_cell();

@@ -29,6 +29,10 @@ struct Rates {
 void move_walls(Particles& ps, const std::vector<RigidMotion>& bodies, const Domain& domain,
                 double t);
 
+// Holds every wall particle still where it is: its velocity, its surface's velocity and its
+// acceleration zero (the settled start, Simulation::settle).
+void hold_walls_still(Particles& ps);
+
 // Pressure from density by the equation of state, eq. (4), for the fluid particles.
 void update_pressure(Particles& ps, const Constants& k);
 

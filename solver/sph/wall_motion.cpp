@@ -32,6 +32,17 @@ void move_walls(Particles& ps, const std::vector<RigidMotion>& bodies, const Dom
   }
 }
 
+void hold_walls_still(Particles& ps) {
+  const std::size_t nw = ps.n_wall();
+#pragma omp parallel for schedule(static)
+  for (std::size_t w = 0; w < nw; ++w) {
+    const std::size_t i = ps.n_fluid + w;
+    ps.vx[i] = ps.vy[i] = ps.vz[i] = 0;
+    ps.wax[w] = ps.way[w] = ps.waz[w] = 0;
+    ps.svx[w] = ps.svy[w] = ps.svz[w] = 0;
+  }
+}
+
 void update_pressure(Particles& ps, const Constants& k) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) ps.p[i] = k.eos.pressure(ps.rho[i]);

@@ -71,7 +71,9 @@ TEST(RunId, ChangesWithAnyValueAndWithTheModelVersion) {
 // under covered rims), and a change of them without a change of model version is a defect. The
 // one exception: a new scene parameter is part of every resolved scene, so the scene's
 // wall.background_pressure_over_b (2026-12-22, default 0: the same results, the goldens' fields
-// unchanged) changed every run id here, the twinmix-sph-3 ones too, and no study id.
+// unchanged) changed every run id here, the twinmix-sph-3 ones too, and no study id; so did
+// resolution.settle_s (session 6, default 1 s: it changes the partial fills' results, and their
+// run ids with them).
 TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
   struct Known {
     const char* file;
@@ -83,14 +85,15 @@ TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
   const Known known[] = {
       // fig09's study id changed on 2026-12-22 with its file (the tier fine_30s added, push-out
       // in the fine tiers; then the wall background pressure and V = 3 omega R_t in place of the
-      // push-out, and the tier fine_10s: a study's id covers its whole file); its smoke runs did
-      // not.
-      {"studies/fig09.json", "smoke", "6f4c4e120106e836", {"25a8eaeda8a7e964", "d1c0b2c18f6b5010"},
-       {"3aeea41b7d18d579", "38c546d59bf115a5"}},
-      {"studies/fig15.json", "", "e7fe388161bd3e0c", {"6e45bf7cbf3d99a5", "c7016111c3bd3619"},
-       {"94a662bc392156e9", "90d27074499c221e"}},
-      {"studies/demo.json", "", "c427fee9666ebc25", {"82e465a7130380d7", "382c15fcc113583b"},
-       {"068df28d7a544db6", "994e5b3465b55315"}}};
+      // push-out, and the tier fine_10s; then the reduced tier's one set of settings, session 6:
+      // a study's id covers its whole file); its smoke runs did not.
+      {"studies/fig09.json", "smoke", "1dbba1a618ae4be7", {"fe2cd9bff1e03277", "555201f9e9380a49"},
+       {"8118472d28111fb0", "b7e84ca49f257fa2"}},
+      // fig15's id changed in session 6 (a list design, the full point with its own settings).
+      {"studies/fig15.json", "", "3b5265064575ea54", {"3554f88ee2a79f0f", "a0dff5093e350ca3"},
+       {"60aee1a24207d179", "4628a572be157c0d"}},
+      {"studies/demo.json", "", "c427fee9666ebc25", {"450d37f6493358d8", "3f1ad16da75633da"},
+       {"dcfdf0679f5c0f41", "aa5d1ba13d478296"}}};
   ASSERT_STREQ(TWINMIX_MODEL_VERSION, "twinmix-sph-5") << "a new model version pins new ids here";
   for (const Known& k : known) {
     std::ifstream in(std::string(TWINMIX_SOURCE_DIR) + "/" + k.file);
