@@ -86,11 +86,12 @@ TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
       // fig09's study id changed on 2026-12-22 with its file (the tier fine_30s added, push-out
       // in the fine tiers; then the wall background pressure and V = 3 omega R_t in place of the
       // push-out, and the tier fine_10s; then the reduced tier's one set of settings, session 6:
-      // a study's id covers its whole file); its smoke runs did not.
-      {"studies/fig09.json", "smoke", "1dbba1a618ae4be7", {"fe2cd9bff1e03277", "555201f9e9380a49"},
-       {"8118472d28111fb0", "b7e84ca49f257fa2"}},
+      // a study's id covers its whole file); its smoke runs changed in session 6, when the smoke
+      // tier took the full fills' settings (the wall background pressure, V = 3 omega R_t).
+      {"studies/fig09.json", "smoke", "7084a97009bae13b", {"580e24b986d33c7f", "58370323c05fe12b"},
+       {"527b7d52c3b982d3", "41912dc7cf950571"}},
       // fig15's id changed in session 6 (a list design, the full point with its own settings).
-      {"studies/fig15.json", "", "3b5265064575ea54", {"3554f88ee2a79f0f", "a0dff5093e350ca3"},
+      {"studies/fig15.json", "", "935ee26f2865ee73", {"3554f88ee2a79f0f", "a0dff5093e350ca3"},
        {"60aee1a24207d179", "4628a572be157c0d"}},
       {"studies/demo.json", "", "c427fee9666ebc25", {"450d37f6493358d8", "3f1ad16da75633da"},
        {"dcfdf0679f5c0f41", "aa5d1ba13d478296"}}};
