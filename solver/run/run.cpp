@@ -75,11 +75,6 @@ RunResult run_scene(const scene::Scene& scene, const Options& options) {
                                       std::int64_t(sim.particles().n_wall())};
     result.constants = SolverConstants{sim.constants().h_m, sim.constants().c_m_s,
                                        sim.constants().max_speed_m_s, sim.constants().viscosity.xi};
-    if (sim.setup().free_surface && scene.resolution.settle_s > 0) {
-      const std::size_t steps = sim.settle(scene.resolution.settle_s, kSettleDamping_s);
-      result.diagnostics["settled_start"] = {
-          {"settle_s", scene.resolution.settle_s}, {"damping_s", kSettleDamping_s}, {"steps", steps}};
-    }
     // The exact geometry decides what the wall particles flag as inside a solid (extruders).
     std::optional<geometry::ExtruderGeometry> extruder;
     ExactDepth exact_depth;
@@ -88,6 +83,23 @@ RunResult run_scene(const scene::Scene& scene, const Options& options) {
       exact_depth = [&extruder](const Eigen::Vector3d& p, double t_s) {
         return -extruder->signed_distance(p, t_s);
       };
+    }
+    // The settled start (docs/physics.md): before the analyses, so that they start from it; a
+    // particle it took into a solid stops the run at t = 0.
+    std::optional<Instability> instability;
+    if (sim.setup().free_surface && scene.resolution.settle_s > 0) {
+      try {
+        const std::size_t steps = sim.settle(scene.resolution.settle_s, kSettleDamping_s);
+        result.diagnostics["settled_start"] = {{"settle_s", scene.resolution.settle_s},
+                                               {"damping_s", kSettleDamping_s},
+                                               {"steps", steps}};
+        instability = check_stability(sim, scene.stability, exact_depth);
+      } catch (const sph::ParticlesCrowded& e) {
+        instability = crowded(sim, e);
+      } catch (const sph::ParticlesSpreadTooFar& e) {
+        instability = spread_too_far(sim, e.what());
+      }
+      if (instability) instability->what += " (in the settled start, before t = 0)";
     }
     auto analyses = analysis::make_analyses(scene, sim, options.out_dir, exact_depth);
     RunCheckpoints checkpoints(checkpoint_path, options.checkpoint_every_s, scene);
@@ -100,9 +112,8 @@ RunResult run_scene(const scene::Scene& scene, const Options& options) {
 
     const double end_s = scene.time.end_s, every_s = scene.time.output_every_s;
     const double t_begin_s = sim.time();
-    std::optional<Instability> instability;
 
-    while (sim.time() < end_s) {
+    while (!instability && sim.time() < end_s) {
       const double t_output = std::min(next_output * every_s, end_s);
       try {
         sim.step(t_output);
