@@ -47,7 +47,9 @@ TEST(Admission, TheEstimateIsCloseToTheParticlesTheSetUpBuilds) {
     // to the hydrostatic compression, below 1 %, of a viscous term below 1 % of c): within 1e-3.
     const double first_step = sph::stable_time_step(setup.particles, sph::derive_constants(scene, setup));
     EXPECT_NEAR(e.time_step_s / first_step, 1, 1e-3) << user.dump();
-    EXPECT_EQ(e.steps, std::ceil(scene.time.end_s / e.time_step_s));
+    // The steps from t = 0 to the end, and before it the settled start of a free surface.
+    const double settle_s = scene.fluid.fill_fraction < 1 ? scene.resolution.settle_s : 0;
+    EXPECT_EQ(e.steps, std::ceil((scene.time.end_s + settle_s) / e.time_step_s));
   }
 }
 

@@ -60,13 +60,14 @@ TEST(SmokeStudies, Fig09ThePitchAndTheKneadingGapSweepsRunAndTheClaimsThatHoldHo
       EXPECT_TRUE(row["max_density_deviation"].is_number()) << row.dump();
     }
   }
-  // What holds at this tier with 10 s runs (docs/trends.md, "Measured: smoke tier", 2026-12-21;
-  // each by a wide margin there): the kneading block mixes axially faster than across (k 0.227
-  // against 0.042), its cross-channel rate grows with the gap (0.032, 0.042, 0.063) and its axial
-  // rate barely changes (-0.05 against +0.98), the lead matters more axially (+0.62 against
-  // -0.17), and the right-handed screw conveys toward +z (4.4 mm/s) with a nearly uniform axial
-  // velocity (standard deviation 0.98 mm/s, the kneading plane's 2.6). Not asserted: the claims
-  // that fail or are inconclusive here; their verdicts are decided above.
+  // What holds at this tier with 10 s runs (docs/trends.md, "Measured: smoke tier", session 6:
+  // water, the wall background pressure and V = 3 omega R_t, no raised bounds): the kneading block
+  // mixes axially faster than across (k 0.325 against 0.047), its cross-channel rate grows with the
+  // gap (0.0445, 0.0466, 0.0545: the narrowest margin of the six) and its axial rate barely
+  // changes (-0.04 against +0.22), the lead matters more axially (+1.27 against -0.03), and the
+  // right-handed screw conveys toward +z (7.9 mm/s) with a nearly uniform axial velocity
+  // (standard deviation 0.21 mm/s, the kneading plane's 4.1). Not asserted: the claims that fail
+  // or are inconclusive here; their verdicts are decided above.
   for (const std::string id : {"kneading_axial_dominant", "gap_increases_kneading_cross",
                                "gap_kneading_axial_weak", "pitch_axial_stronger",
                                "screws_convey_plus_z", "screw_axial_homogeneous"}) {
