@@ -14,6 +14,10 @@ Simulation::Simulation(const scene::Scene& scene, Setup setup)
       particles_(std::move(setup_.particles)),
       constants_(derive_constants(scene, setup_)) {
   particles_.finalise();
+  place_at_time_zero();
+}
+
+void Simulation::place_at_time_zero() {
   move_walls(particles_, setup_.bodies, setup_.domain, 0);
   find_neighbours();
   update_pressure(particles_, constants_);
@@ -54,12 +58,7 @@ std::size_t Simulation::settle(double duration_s, double damping_s) {
   }
   scale_fluid_velocity(0);
   time_s_ = 0, steps_ = 0, last_dt_ = 0;
-  move_walls(particles_, setup_.bodies, setup_.domain, 0);
-  find_neighbours();
-  update_pressure(particles_, constants_);
-  evaluate_accelerations();
-  particles_.ax.swap(new_rates_.ax), particles_.ay.swap(new_rates_.ay);
-  particles_.az.swap(new_rates_.az);
+  place_at_time_zero();
   return taken;
 }
 

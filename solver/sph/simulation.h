@@ -47,6 +47,8 @@ class Simulation {
 
  private:
   // The grid and the step's neighbour list at the current positions (fluid re-sorted now and then).
+  // The walls as at t = 0, the neighbours, pressures and accelerations at the current state.
+  void place_at_time_zero();
   // One step of length dt; the walls are placed at wall_time_s (none: they stay where they are).
   void advance(double dt, std::optional<double> wall_time_s);
   void find_neighbours();
