@@ -28,6 +28,7 @@
 #include "solver/analysis/error_indicators.h"
 #include "solver/geometry/extruder_geometry.h"
 #include "solver/run/run.h"
+#include "tests/reliability/run_and_read.h"
 #include "solver/sph/simulation.h"
 
 namespace twinmix {
@@ -197,16 +198,7 @@ TEST(ExtremeCases, GapBelowOneSpacingIsAcceptedWithAWarning) {
   EXPECT_TRUE(warned);
   expect_within_promises(f);
 
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("twinmix-extreme-gap-" + std::to_string(::getpid()));
-  const scene::Resolution r = run::validate_scene(coarse(s, 0.02));
-  ASSERT_TRUE(r.ok());
-  run::Options options;
-  options.out_dir = out.string();
-  run::run_scene(r.scene, options);
-  std::ifstream in(out / "result.json");
-  const json result = json::parse(in);
-  std::filesystem::remove_all(out);
+  const json result = testing::run_and_read(coarse(s, 0.02), "extreme-gap");
   EXPECT_EQ(result.value("status", ""), "completed");
   bool recorded = false;
   for (const auto& w : result.at("warnings")) {

@@ -1,38 +1,24 @@
 // A still pool of water (issue 20) and the settled start that keeps it still (resolution.settle_s,
 // docs/physics.md, "The settled start"), through the real run (run::run_scene) with every default.
-// The bound is the issue's, fixed before any run of this test: the fastest fluid particle at
-// t = 5 s below 1 % of the gravity-wave speed V that the scene derives (eq. 5's V of a partial
-// fill); the density within the (V / c)^2 = 1 % that c = 10 V promises; no particle inside a
-// solid.
+// The bound is the issue's, not chosen here (the test repeats the measurement of
+// docs/reliability.md, "With the settled start", and was written after it): the fastest fluid
+// particle at t = 5 s below 1 % of the gravity-wave speed V that the scene derives (eq. 5's V of
+// a partial fill); the density within the (V / c)^2 = 1 % that c = 10 V promises; no particle
+// inside a solid.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "solver/run/run.h"
+#include "tests/reliability/run_and_read.h"
 
 namespace twinmix {
 namespace {
 
 using nlohmann::json;
 
-json run_and_read(const json& user, const std::string& name) {
-  const scene::Resolution r = run::validate_scene(user);
-  EXPECT_TRUE(r.ok()) << scene::format_errors(r.errors);
-  const std::filesystem::path out = std::filesystem::temp_directory_path() /
-                                    ("twinmix-" + name + "-" + std::to_string(::getpid()));
-  run::Options options;
-  options.out_dir = out.string();
-  run::run_scene(r.scene, options);
-  std::ifstream in(out / "result.json");
-  const json result = json::parse(in);
-  std::filesystem::remove_all(out);
-  return result;
-}
+using testing::run_and_read;
 
 // The fig15 screw (75 mm, lead 50 mm) half full of water, the impellers at rest.
 json still_pool(double dp_mm, double end_s) {
