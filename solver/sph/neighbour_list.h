@@ -51,7 +51,10 @@ class NeighbourList {
  private:
   // Particle k of the block: fluid neighbours j[offset[2k] .. offset[2k + 1]), wall neighbours
   // j[offset[2k + 1] .. offset[2k + 2]).
-  struct Block {
+  // A cache line of its own: the two threads build neighbouring blocks at once, and the count
+  // each writes as it appends (j.n) shared a line with the next block's (docs/performance.md,
+  // "False sharing in the list's build").
+  struct alignas(64) Block {
     IndexBuffer j;
     std::vector<std::uint32_t> offset;
   };
