@@ -38,15 +38,24 @@ struct RigidMotion {
   Eigen::Vector3d position(const Eigen::Vector3d& rest, double t) const {
     return axis_point + rotation(t) * (rest - axis_point) + velocity_m_s * t;
   }
+  // The motion's state at one time, computed once per step for all of a body's particles (the
+  // spin-up's sine and cosine are not evaluated per particle).
+  struct State {
+    double t_s;
+    Eigen::Matrix3d rotation;
+    double omega_rad_s, alpha_rad_s2;
+  };
+  State state(double t) const { return {t, rotation(t), omega_at(t), angular_acceleration_at(t)}; }
+
   // v = omega(t) x r + U
-  Eigen::Vector3d velocity(const Eigen::Vector3d& at, double t) const {
-    return omega_at(t) * axis.cross(at - axis_point - velocity_m_s * t) + velocity_m_s;
+  Eigen::Vector3d velocity(const Eigen::Vector3d& at, const State& s) const {
+    return s.omega_rad_s * axis.cross(at - axis_point - velocity_m_s * s.t_s) + velocity_m_s;
   }
   // a = alpha(t) x r + omega(t) x (omega(t) x r)
-  Eigen::Vector3d acceleration(const Eigen::Vector3d& at, double t) const {
-    const Eigen::Vector3d r = at - axis_point - velocity_m_s * t;
-    const Eigen::Vector3d w = omega_at(t) * axis;
-    return angular_acceleration_at(t) * axis.cross(r) + w.cross(w.cross(r));
+  Eigen::Vector3d acceleration(const Eigen::Vector3d& at, const State& s) const {
+    const Eigen::Vector3d r = at - axis_point - velocity_m_s * s.t_s;
+    const Eigen::Vector3d w = s.omega_rad_s * axis;
+    return s.alpha_rad_s2 * axis.cross(r) + w.cross(w.cross(r));
   }
 };
 
