@@ -31,21 +31,38 @@ RunCheckpoints::RunCheckpoints(std::string path, double every_wall_s, const scen
       build_(build_identity()),
       last_write_(std::chrono::steady_clock::now()) {}
 
-std::optional<std::size_t> RunCheckpoints::resume(sph::Simulation& sim, Analyses& analyses,
-                                                  std::vector<std::string>& warnings) {
+std::optional<nlohmann::json> RunCheckpoints::find(std::vector<std::string>& warnings) {
+  found_.reset();
   if (path_.empty() || !std::filesystem::exists(path_)) return std::nullopt;
-  io::Checkpoint c;
   auto ignored = [&](const std::string& why) {
     warnings.push_back("checkpoint " + path_ + " " + why + ": ignored, started at t = 0");
     return std::nullopt;
   };
   try {
-    c = io::read_checkpoint(path_);
+    io::Checkpoint c = io::read_checkpoint(path_);
     if (c.state.at("scene") != scene_) return ignored("is of another scene");
     if (c.state.at("build") != build_) {
       return ignored("was written by another build (" +
                      c.state.at("build").at("git_commit").get<std::string>() + ")");
     }
+    json before = c.state.value("before_t0", json::object());
+    found_ = std::move(c);
+    return before;
+  } catch (const std::exception& e) {
+    return ignored(std::string("cannot be used (") + e.what() + ")");
+  }
+}
+
+std::optional<std::size_t> RunCheckpoints::resume(sph::Simulation& sim, Analyses& analyses,
+                                                  std::vector<std::string>& warnings) {
+  if (!found_) return std::nullopt;
+  io::Checkpoint c = std::move(*found_);
+  found_.reset();
+  auto ignored = [&](const std::string& why) {
+    warnings.push_back("checkpoint " + path_ + " " + why + ": ignored, started at t = 0");
+    return std::nullopt;
+  };
+  try {
     if (c.state.at("analyses").size() != analyses.size()) return ignored("has other analyses");
     // Checks every array's length before it changes anything.
     sim.restore(std::move(c.particles), c.state.at("time_s").get<double>(),
@@ -65,6 +82,8 @@ std::optional<std::size_t> RunCheckpoints::resume(sph::Simulation& sim, Analyses
   }
   resumed_from_ = {
       {"t_s", sim.time()}, {"step", sim.steps()}, {"written_at", c.state.at("written_at")}};
+  before_t0_ = c.state.value("before_t0", json::object());
+  if (before_t0_.contains("settled_start")) resumed_from_["settled_start"] = "restored";
   return c.state.at("next_output").get<std::size_t>();
 }
 
@@ -76,7 +95,8 @@ void RunCheckpoints::maybe_write(const sph::Simulation& sim, const Analyses& ana
   json state = {{"scene", scene_},          {"build", build_},
                 {"time_s", sim.time()},     {"steps", sim.steps()},
                 {"last_dt_s", sim.last_dt()}, {"next_output", next_output},
-                {"written_at", utc_now()},  {"analyses", json::array()}};
+                {"written_at", utc_now()},  {"before_t0", before_t0_},
+                {"analyses", json::array()}};
   for (const auto& a : analyses) state["analyses"].push_back(a->state());
   try {
     io::write_checkpoint(path_, sim.particles(), state);

@@ -85,9 +85,13 @@ RunResult run_scene(const scene::Scene& scene, const Options& options) {
       };
     }
     // The settled start (docs/physics.md): before the analyses, so that they start from it; a
-    // particle it took into a solid stops the run at t = 0.
+    // particle it took into a solid stops the run at t = 0. A run resumed from a checkpoint takes
+    // its record from the checkpoint instead of settling again.
     std::optional<Instability> instability;
-    if (sim.setup().free_surface && scene.resolution.settle_s > 0) {
+    RunCheckpoints checkpoints(checkpoint_path, options.checkpoint_every_s, scene);
+    const std::optional<nlohmann::json> before_t0 = checkpoints.find(result.warnings);
+    const bool settles = sim.setup().free_surface && scene.resolution.settle_s > 0;
+    auto settle = [&] {
       try {
         const std::size_t steps = sim.settle(scene.resolution.settle_s, kSettleDamping_s);
         result.diagnostics["settled_start"] = {{"settle_s", scene.resolution.settle_s},
@@ -100,13 +104,23 @@ RunResult run_scene(const scene::Scene& scene, const Options& options) {
         instability = spread_too_far(sim, e.what());
       }
       if (instability) instability->what += " (in the settled start, before t = 0)";
-    }
+      if (result.diagnostics.contains("settled_start")) {
+        checkpoints.set_before_t0({{"settled_start", result.diagnostics["settled_start"]}});
+      }
+    };
+    const bool settled_before = settles && before_t0 && before_t0->contains("settled_start");
+    if (settles && !settled_before) settle();
+    if (settled_before) result.diagnostics["settled_start"] = before_t0->at("settled_start");
     auto analyses = analysis::make_analyses(scene, sim, options.out_dir, exact_depth);
-    RunCheckpoints checkpoints(checkpoint_path, options.checkpoint_every_s, scene);
     std::size_t next_output = 1;
     if (auto resumed = checkpoints.resume(sim, analyses, result.warnings)) {
       next_output = *resumed;
     } else {
+      if (settled_before) {  // the checkpoint did not fit after all: settle, then start the analyses
+        result.diagnostics.erase("settled_start");
+        settle();
+        analyses = analysis::make_analyses(scene, sim, options.out_dir, exact_depth);
+      }
       for (auto& a : analyses) a->at_output(sim);
     }
 

@@ -149,6 +149,33 @@ TEST_F(Checkpoints, ResumedRunEndsBitForBitAsTheUninterruptedOne) {
   fs::remove_all(dir);
 }
 
+// A free surface with the settled start: the resumed run takes the settled start's record from
+// the checkpoint instead of settling again (which the restore would overwrite), and ends bit for
+// bit as the uninterrupted run.
+TEST(CheckpointsOfASettledStart, ResumeDoesNotSettleAgain) {
+  const scene::Scene sc = resolved({{"geometry", {{"element", "screw"}, {"length_mm", 75}}},
+                                    {"fluid", {{"fill_fraction", 0.5}}},
+                                    {"resolution", {{"dp_mm", 3.0}, {"settle_s", 0.05}}},
+                                    {"time", {{"end_s", 0.1}, {"output_every_s", 0.025}}}});
+  const fs::path ref_dir = fresh_dir("settled_reference"), dir = fresh_dir("settled");
+  run::Options o;
+  o.out_dir = ref_dir.string();
+  const json reference = run::run_scene(sc, o);
+  ASSERT_EQ(reference["status"], "completed") << reference["error"];
+  ASSERT_TRUE(reference["diagnostics"].contains("settled_start"));
+  EXPECT_TRUE(reference["checkpoints"]["resumed_from"].is_null());
+
+  ASSERT_EQ(run_until_crash(sc, dir, 0.05)["status"], "failed");
+  ASSERT_TRUE(fs::exists(dir / io::kCheckpointFile));
+  o.out_dir = dir.string();
+  o.checkpoint_every_s = 1e-9;
+  const json resumed = run::run_scene(sc, o);
+  ASSERT_EQ(resumed["status"], "completed") << resumed["error"];
+  EXPECT_EQ(resumed["checkpoints"]["resumed_from"]["settled_start"], "restored");
+  EXPECT_EQ(physics_of(resumed), physics_of(reference));
+  fs::remove_all(ref_dir), fs::remove_all(dir);
+}
+
 TEST_F(Checkpoints, CheckpointOfAnotherSceneOrAnUnreadableOneIsIgnoredWithAWarning) {
   const fs::path dir = fresh_dir("other");
   json other = scene_json();
