@@ -22,12 +22,12 @@ struct CostEstimate {
 // One core's seconds per step, per fluid particle (the list's fluid scan, continuity and momentum
 // passes, integration) and per wall particle (placement, the walls' fluid lists, the adami
 // extrapolation), and per particle for building the setup (geometry, sampling, layers): relative
-// least squares over `twinmix bench --threads 1` at dp 3 to 0.6 mm on the kneading block, 14k to
-// 1.0M particles (2026-12-22, the step of d860a6e; residuals -2.6 % to +2.2 %,
+// least squares over `twinmix bench --threads 1` at dp 4 to 0.6 mm on the kneading block, 7k to
+// 1.0M particles (2026-12-24, the records' step; residuals -1.8 % to +2.5 %,
 // docs/performance.md). Read the pair as a model, not as the cost of a wall particle.
-constexpr double kCoreSecondsPerFluidParticleStep = 1.076e-6;
-constexpr double kCoreSecondsPerWallParticleStep = 0.103e-6;
-constexpr double kCoreSecondsPerParticleSetup = 8.8e-6;
+constexpr double kCoreSecondsPerFluidParticleStep = 0.726e-6;
+constexpr double kCoreSecondsPerWallParticleStep = 0.158e-6;
+constexpr double kCoreSecondsPerParticleSetup = 13.3e-6;
 // A whole run's step against the bench's bare step from rest (its outputs, the stability check
 // every 50 steps, a developed flow). Measured back to back on 2026-12-21: the fig09 smoke runs
 // took 0.90-0.92 times the bench's step at their dp, within the machine's noise of 1; so 1

@@ -10,18 +10,25 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
   drho.resize(ps.n_fluid);
   const std::size_t n = pair_particles<Walls>(ps);
   const bool diffusion = k.density_diffusion.on();
-  fields.mass.resize(n), fields.inv_rho.resize(n), fields.hydrostatic_scale.resize(n);
   const bool hydrostatic = diffusion && !k.hydrostatic_density_gradient_kg_m4.isZero();
+  const FixedPointFrame frame(list.domain());
+  // Walls move with their rigid velocity (not the ghost one of the viscous term); a dummy's
+  // volume m_b / rho_b is m_w / rho0.
+  place_records(ps, frame, n, fields);
+  fill_records<Walls>(ps, k, 0, n, fields, [&](std::size_t i, PairRecord& r) {
+    r.v[0] = float(ps.vx[i]), r.v[1] = float(ps.vy[i]), r.v[2] = float(ps.vz[i]);
+    r.s[0] = float(1 / ps.rho[i]);
+    r.s[1] = float(ps.rho[i] - k.rho0_kg_m3);
+  });
+  fields.hydrostatic_scale.resize(hydrostatic ? n : 0);
+  if (hydrostatic) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    fields.mass[i] = float(ps.is_fluid(i) ? ps.mass[i] : Walls::dummy_mass(ps, i, k));
-    fields.inv_rho[i] = float(1 / ps.rho[i]);  // a dummy's volume m_b / rho_b is m_w / rho0
-    fields.hydrostatic_scale[i] = hydrostatic ? float(k.eos.hydrostatic_gradient_scale(ps.rho[i])) : 1.0f;
+    for (std::size_t i = 0; i < n; ++i) {
+      fields.hydrostatic_scale[i] = float(k.eos.hydrostatic_gradient_scale(ps.rho[i]));
+    }
   }
-  const MinimumImage mi(list.domain());
-  // Walls move with their rigid velocity (not the ghost one of the viscous term).
-  const PairSource source = pair_source(ps, ps.vx, ps.vy, ps.vz, 0, fields);
-  PairSource fluid_source = source;  // the fluid neighbours: one mass for all, where it is so
+  const RecordSource source = record_source(fields, frame);
+  RecordSource fluid_source = source;  // the fluid neighbours: one mass for all, where it is so
   fluid_source.uniform_m = float(ps.uniform_fluid_mass());
   const float half_dt = float(dt / 2);
   DiffusionPairConstants dc;
@@ -37,15 +44,15 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
     // particle's sum is the same either way.
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
-      const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
+      const PairRecord& ra = fields.records[a];
       const IndexSpan fluid = list.fluid_of(a);
-      const float hs_a = fields.hydrostatic_scale[a];
-      double sum = continuity_pairs_from(fluid_source, a, va, fluid.begin(), fluid.size(), mi, half_dt,
+      const float hs_a = hydrostatic ? fields.hydrostatic_scale[a] : 1.0f;
+      double sum = continuity_pairs_from(fluid_source, ra, fluid.begin(), fluid.size(), half_dt,
                                          k.kernel, dc, hs_a, batch);
       if constexpr (Walls::kDummyParticles) {  // dummies take part in (D1) with their extrapolated density
         const IndexSpan walls = list.walls_of(a);
-        sum += continuity_pairs_from(source, a, va, walls.begin(), walls.size(), mi, half_dt,
-                                     k.kernel, dc, hs_a, batch);
+        sum += continuity_pairs_from(source, ra, walls.begin(), walls.size(), half_dt, k.kernel,
+                                     dc, hs_a, batch);
       }
       drho[a] = sum;
     }

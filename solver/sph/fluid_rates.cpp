@@ -4,29 +4,36 @@
 namespace twinmix::sph {
 namespace {
 
-// P / rho^2, 1 / rho and the pair mass of every particle that takes part, once per step instead
-// of once per pair.
+// The momentum records of particles [first, last): the velocity of the viscous term (a wall's
+// ghost velocity, Adami), P / rho^2 and 1 / rho, once per step instead of once per pair.
 template <class Walls>
-void prepare_pair_fields(const Particles& ps, const Constants& k, PairFields& f) {
-  const std::size_t n = pair_particles<Walls>(ps);
-  f.p_over_rho2.resize(n), f.inv_rho.resize(n), f.mass.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+void fill_momentum_records(const Particles& ps, const Constants& k, std::size_t first,
+                           std::size_t last, PairFields& f) {
+  fill_records<Walls>(ps, k, first, last, f, [&](std::size_t i, PairRecord& r) {
+    const bool fluid = ps.is_fluid(i);
+    const std::size_t w = i - ps.n_fluid;
+    r.v[0] = float(fluid ? ps.vx[i] : ps.ux[w]);
+    r.v[1] = float(fluid ? ps.vy[i] : ps.uy[w]);
+    r.v[2] = float(fluid ? ps.vz[i] : ps.uz[w]);
     const double inv_rho = 1 / ps.rho[i];
-    f.inv_rho[i] = float(inv_rho);
-    f.p_over_rho2[i] = float(ps.p[i] * inv_rho * inv_rho);
-    f.mass[i] = float(ps.is_fluid(i) ? ps.mass[i] : Walls::dummy_mass(ps, i, k));
-  }
+    r.s[0] = float(ps.p[i] * inv_rho * inv_rho);
+    r.s[1] = float(inv_rho);
+  });
 }
 
-template <class Walls>
-void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out,
-                   PairFields& fields) {
-  Walls::prepare(ps, list, k);
-  prepare_pair_fields<Walls>(ps, k, fields);
-  out.resize(ps.n_fluid);
+// store(a, acc) takes each fluid particle's acceleration as soon as it is summed.
+template <class Walls, class Store>
+void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k, PairFields& fields,
+                   Store&& store) {
+  const FixedPointFrame frame(list.domain());
+  const std::size_t n = pair_particles<Walls>(ps);
+  place_records(ps, frame, n, fields);
+  fill_momentum_records<Walls>(ps, k, 0, ps.n_fluid, fields);
+  const RecordSource all = record_source(fields, frame);
+  Walls::prepare(ps, list, k, all);                          // the walls' fields from the fluid's
+  fill_momentum_records<Walls>(ps, k, ps.n_fluid, n, fields);  // then the walls' records
   const MinimumImage mi(list.domain());
-  PairSource fluid = pair_source(ps, ps.vx, ps.vy, ps.vz, 0, fields);
+  RecordSource fluid = all;
   fluid.uniform_m = float(ps.uniform_fluid_mass());  // no mass load where the fluid's is one
   // 4 mu mu / (mu + mu) = 2 mu for a single fluid.
   const MomentumPairConstants pc{k.kernel, k.viscosity,
@@ -40,12 +47,10 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
       double acc[3] = {k.body_force_m_s2.x(), k.body_force_m_s2.y(), k.body_force_m_s2.z()};
-      const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
       const IndexSpan nb = list.fluid_of(a);
-      momentum_pairs_from(fluid, a, va, nb.begin(), nb.size(), mi, fields.p_over_rho2[a],
-                          fields.inv_rho[a], pc, batch, acc);
-      Walls::momentum(ps, a, list.walls_of(a), fields, mi, pc, k, batch, acc);
-      out.ax[a] = acc[0], out.ay[a] = acc[1], out.az[a] = acc[2];
+      momentum_pairs_from(fluid, fields.records[a], nb.begin(), nb.size(), pc, batch, acc);
+      Walls::momentum(ps, a, list.walls_of(a), fields, all, mi, pc, k, batch, acc);
+      store(a, acc);
     }
   }
 }
@@ -54,8 +59,27 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
 
 void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out,
                          PairFields& scratch) {
+  out.resize(ps.n_fluid);
   with_wall_model(k.wall_model, [&](auto walls) {
-    momentum_pass<decltype(walls)>(ps, list, k, out, scratch);
+    momentum_pass<decltype(walls)>(ps, list, k, scratch, [&](std::size_t a, const double acc[3]) {
+      out.ax[a] = acc[0], out.ay[a] = acc[1], out.az[a] = acc[2];
+    });
+  });
+}
+
+// Safe in place: the pass reads every other particle's velocity from its records, made before
+// the loop, and a's own before a's store.
+void compute_fluid_rates_and_correct(Particles& ps, const NeighbourList& list, const Constants& k,
+                                     double half_dt, PairFields& scratch) {
+  with_wall_model(k.wall_model, [&](auto walls) {
+    momentum_pass<decltype(walls)>(ps, list, k, scratch, [&](std::size_t a, const double acc[3]) {
+      if (half_dt > 0) {
+        ps.vx[a] += half_dt * (acc[0] - ps.ax[a]);
+        ps.vy[a] += half_dt * (acc[1] - ps.ay[a]);
+        ps.vz[a] += half_dt * (acc[2] - ps.az[a]);
+      }
+      ps.ax[a] = acc[0], ps.ay[a] = acc[1], ps.az[a] = acc[2];
+    });
   });
 }
 

@@ -41,7 +41,7 @@ struct ParticlesCrowded : ParticlesSpreadTooFar {
 };
 
 // A growing buffer of particle indices, filled by NeighbourGrid::append_*. Its storage only grows,
-// by a twentieth at a time (a neighbour list's blocks keep theirs from step to step, so their size
+// by a fiftieth at a time (a neighbour list's blocks keep theirs from step to step, so their size
 // settles near the largest they needed: the slack is memory, since the list is most of it).
 struct IndexBuffer {
   std::vector<std::uint32_t> j;
@@ -49,7 +49,7 @@ struct IndexBuffer {
   // Room for `extra` more indices after the n held.
   std::uint32_t* room(std::size_t extra) {
     if (n + extra > j.size()) {
-      const std::size_t size = std::max(j.size() + j.size() / 20, n + extra + 256);
+      const std::size_t size = std::max(j.size() + j.size() / 50, n + extra + 256);
       j.reserve(size);  // exactly: resize alone would double the capacity
       j.resize(size);
     }

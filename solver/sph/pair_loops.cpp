@@ -257,45 +257,49 @@ void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool wit
 }
 
 namespace {
-// Loads and momentum kernel in one loop (no batch in between): each pair's term as momentum_pairs
-// computes it, from the state directly.
-template <bool kUniformMass, bool kWallBackground, bool kPx, bool kPy, bool kPz>
-__attribute__((always_inline)) inline void fused_momentum(const PairSource& src, std::size_t a, const double va[3],
-                           const std::uint32_t* __restrict nb, std::size_t n,
-                           const MinimumImage& image, float p_over_rho2_a, float inv_rho_a,
-                           const MomentumPairConstants& k, PairBatch& b, double acc[3], float chi) {
+// Records and momentum kernel in one loop: each pair's term as momentum_pairs computes it, the
+// separation from the fixed-point positions. The kernels below take their lanes as __restrict
+// locals, each its own: the same pointers gathered in one shared struct, with the separation in
+// a shared helper, made the step 10 % slower (GCC 12 vectorised less of the loops).
+template <bool kUniformMass, bool kWallBackground>
+__attribute__((always_inline)) inline void fused_momentum(const RecordSource& src, const PairRecord& ra,
+                                                          const std::uint32_t* __restrict nb, std::size_t n,
+                                                          const MomentumPairConstants& k, PairBatch& b,
+                                                          double acc[3], float chi) {
   b.resize(n);
-  const double* __restrict x = src.x;
-  const double* __restrict y = src.y;
-  const double* __restrict z = src.z;
-  const double* __restrict vx = src.vx;
-  const double* __restrict vy = src.vy;
-  const double* __restrict vz = src.vz;
+  load_records(src.records, nb, n, b.records);
+  const std::uint32_t* __restrict qx = b.records.qx.data();
+  const std::uint32_t* __restrict qy = b.records.qy.data();
+  const std::uint32_t* __restrict qz = b.records.qz.data();
+  const float* __restrict vx = b.records.vx.data();
+  const float* __restrict vy = b.records.vy.data();
+  const float* __restrict vz = b.records.vz.data();
+  const float* __restrict p2 = b.records.s0.data();
+  const float* __restrict ir = b.records.s1.data();
   const float* __restrict m = src.m;
-  const float* __restrict p2 = src.p2;
-  const float* __restrict ir = src.ir;
   float* __restrict tx = b.tx.data();
   float* __restrict ty = b.ty.data();
   float* __restrict tz = b.tz.data();
-  const double period[3] = {image.period[0], image.period[1], image.period[2]};
-  const double half[3] = {image.half[0], image.half[1], image.half[2]};
-  const double xa = x[a], ya = y[a], za = z[a], vxa = va[0], vya = va[1], vza = va[2];
-  const std::size_t off = src.v_offset;
+  const float ux = src.m_per_unit[0], uy = src.m_per_unit[1], uz = src.m_per_unit[2];
+  const std::uint32_t qxa = ra.q[0], qya = ra.q[1], qza = ra.q[2];
+  const float vxa = ra.v[0], vya = ra.v[1], vza = ra.v[2];
+  const float p_over_rho2_a = ra.s[0], inv_rho_a = ra.s[1];
   const float h = float(k.kernel.h()), scale = float(k.kernel.gradient_scale());
   const float eta2 = float(k.viscosity.eta2_m2), visc_pair_factor = k.visc_pair_factor;
   const float uniform_m = src.uniform_m;
+  const std::size_t m_from = src.m_from;
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
-    const std::uint32_t j = nb[s];
-    float ex, ey, ez;
-    pair_separation<kPx, kPy, kPz>(xa, ya, za, x[j], y[j], z[j], period, half, ex, ey, ez);
+    const float ex = FixedPointFrame::delta(qxa, qx[s], ux);
+    const float ey = FixedPointFrame::delta(qya, qy[s], uy);
+    const float ez = FixedPointFrame::delta(qza, qz[s], uz);
     const float r2 = ex * ex + ey * ey + ez * ez;
-    const float dvx = float(vxa - vx[j - off]), dvy = float(vya - vy[j - off]), dvz = float(vza - vz[j - off]);
+    const float dvx = vxa - vx[s], dvy = vya - vy[s], dvz = vza - vz[s];
     const float v_dot_r = dvx * ex + dvy * ey + dvz * ez;
-    float pres = pressure_coefficient<float>(p_over_rho2_a, p2[j]);
-    if constexpr (kWallBackground) pres += WallBackgroundPressure::coefficient<float>(chi, inv_rho_a, ir[j]);
-    const float m_j = kUniformMass ? uniform_m : m[j];
-    const float coef = momentum_pair_coefficient(r2, v_dot_r, m_j, ir[j], pres, h, scale,
+    float pres = pressure_coefficient<float>(p_over_rho2_a, p2[s]);
+    if constexpr (kWallBackground) pres += WallBackgroundPressure::coefficient<float>(chi, inv_rho_a, ir[s]);
+    const float m_j = kUniformMass ? uniform_m : m[nb[s] - m_from];
+    const float coef = momentum_pair_coefficient(r2, v_dot_r, m_j, ir[s], pres, h, scale,
                                                  visc_pair_factor, inv_rho_a, eta2);
     tx[s] = coef * ex, ty[s] = coef * ey, tz[s] = coef * ez;
   }
@@ -304,69 +308,59 @@ __attribute__((always_inline)) inline void fused_momentum(const PairSource& src,
 }  // namespace
 
 TWINMIX_PAIR_KERNEL
-void momentum_pairs_from(const PairSource& src, std::size_t a, const double va[3],
-                          const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                          float p_over_rho2_a, float inv_rho_a, const MomentumPairConstants& k,
-                          PairBatch& b, double acc[3], float wall_chi_pa) {
-  if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {  // the extruders
-    if (wall_chi_pa > 0) {
-      return fused_momentum<false, true, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, wall_chi_pa);
-    }
-    if (src.uniform_m > 0) {
-      return fused_momentum<true, false, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, 0.0f);
-    }
-    return fused_momentum<false, false, false, false, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, 0.0f);
-  }
-  if (wall_chi_pa > 0) {
-    return fused_momentum<false, true, true, true, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, wall_chi_pa);
-  }
-  return fused_momentum<false, false, true, true, true>(src, a, va, nb, n, mi, p_over_rho2_a, inv_rho_a, k, b, acc, 0.0f);
+void momentum_pairs_from(const RecordSource& src, const PairRecord& ra, const std::uint32_t* nb,
+                         std::size_t n, const MomentumPairConstants& k, PairBatch& b,
+                         double acc[3], float wall_chi_pa) {
+  if (wall_chi_pa > 0) return fused_momentum<false, true>(src, ra, nb, n, k, b, acc, wall_chi_pa);
+  if (src.uniform_m > 0) return fused_momentum<true, false>(src, ra, nb, n, k, b, acc, 0.0f);
+  return fused_momentum<false, false>(src, ra, nb, n, k, b, acc, 0.0f);
 }
 
 namespace {
-// Loads and continuity kernel in one loop, as fused_momentum.
-template <bool kDiffusion, bool kHydrostatic, bool kUniformMass, bool kPx, bool kPy, bool kPz>
+// Records and continuity kernel in one loop, as fused_momentum.
+template <bool kDiffusion, bool kHydrostatic, bool kUniformMass>
 __attribute__((always_inline)) inline double fused_continuity(
-    const PairSource& src, std::size_t a, const double va[3], const std::uint32_t* __restrict nb,
-    std::size_t n, const MinimumImage& image, float half_dt, const CubicSplineKernel& kernel,
+    const RecordSource& src, const PairRecord& ra, const std::uint32_t* __restrict nb,
+    std::size_t n, float half_dt, const CubicSplineKernel& kernel,
     const DiffusionPairConstants& d, float hs_a, PairBatch& b) {
   b.resize(n);
-  const double* __restrict x = src.x;
-  const double* __restrict y = src.y;
-  const double* __restrict z = src.z;
-  const double* __restrict vx = src.vx;
-  const double* __restrict vy = src.vy;
-  const double* __restrict vz = src.vz;
-  const double* __restrict rho = src.rho;
+  load_records(src.records, nb, n, b.records);
+  const std::uint32_t* __restrict qx = b.records.qx.data();
+  const std::uint32_t* __restrict qy = b.records.qy.data();
+  const std::uint32_t* __restrict qz = b.records.qz.data();
+  const float* __restrict vx = b.records.vx.data();
+  const float* __restrict vy = b.records.vy.data();
+  const float* __restrict vz = b.records.vz.data();
+  const float* __restrict ir = b.records.s0.data();
+  const float* __restrict drho = b.records.s1.data();
   const float* __restrict m = src.m;
-  const float* __restrict ir = src.ir;
   const float* __restrict hs = src.hs;
   float* __restrict t = b.tx.data();
-  const double period[3] = {image.period[0], image.period[1], image.period[2]};
-  const double half[3] = {image.half[0], image.half[1], image.half[2]};
-  const double xa = x[a], ya = y[a], za = z[a], vxa = va[0], vya = va[1], vza = va[2];
-  const double rho_a = kDiffusion ? rho[a] : 0.0;
-  const std::size_t off = src.v_offset;
+  const float ux = src.m_per_unit[0], uy = src.m_per_unit[1], uz = src.m_per_unit[2];
+  const std::uint32_t qxa = ra.q[0], qya = ra.q[1], qza = ra.q[2];
+  const float vxa = ra.v[0], vya = ra.v[1], vza = ra.v[2];
+  const float drho_a = ra.s[1];
   const float h = float(kernel.h()), scale = float(kernel.gradient_scale());
   const float support2 = float(kernel.support() * kernel.support());
   const float gx = d.hydrostatic[0], gy = d.hydrostatic[1], gz = d.hydrostatic[2];
   const float pair_factor = d.pair_factor;  // locals: read through d, GCC 12 left the loop scalar
   const float uniform_m = src.uniform_m;
+  const std::size_t m_from = src.m_from;
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
-    const std::uint32_t j = nb[s];
-    float ex, ey, ez;
-    pair_separation<kPx, kPy, kPz>(xa, ya, za, x[j], y[j], z[j], period, half, ex, ey, ez);
+    const float ex = FixedPointFrame::delta(qxa, qx[s], ux);
+    const float ey = FixedPointFrame::delta(qya, qy[s], uy);
+    const float ez = FixedPointFrame::delta(qza, qz[s], uz);
     const float r2 = ex * ex + ey * ey + ez * ez;
-    const float dvx = float(vxa - vx[j - off]), dvy = float(vya - vy[j - off]), dvz = float(vza - vz[j - off]);
+    const float dvx = vxa - vx[s], dvy = vya - vy[s], dvz = vza - vz[s];
     const float rx = ex - half_dt * dvx, ry = ey - half_dt * dvy, rz = ez - half_dt * dvz;
     const float F = cubic_spline_gradient_factor(std::sqrt(rx * rx + ry * ry + rz * rz), h, scale);
-    const float m_j = kUniformMass ? uniform_m : m[j];
+    const float m_j = kUniformMass ? uniform_m : m[nb[s] - m_from];
     float rate = continuity_rate<float>(m_j, F, dvx * rx + dvy * ry + dvz * rz);
     if constexpr (kDiffusion) {
       // Without a body force rho^H is 0 (the same bits as 0 times s): no load of s.
-      const float rho_h = kHydrostatic ? (gx * rx + gy * ry + gz * rz) * (0.5f * (hs_a + hs[j])) : 0.0f;
-      rate += DensityDiffusionMolteni2009::rate<float>(pair_factor, m_j * ir[j], float(rho_a - rho[j]), rho_h, F);
+      const float rho_h = kHydrostatic ? (gx * rx + gy * ry + gz * rz) * (0.5f * (hs_a + hs[nb[s]])) : 0.0f;
+      rate += DensityDiffusionMolteni2009::rate<float>(pair_factor, m_j * ir[s], drho_a - drho[s], rho_h, F);
     }
     t[s] = r2 < support2 ? rate : 0.0f;  // the pairs within the support now, as the list's
   }
@@ -374,50 +368,44 @@ __attribute__((always_inline)) inline double fused_continuity(
 }
 
 template <bool kDiffusion>
-__attribute__((always_inline)) inline double continuity_on_axes(const PairSource& src, std::size_t a, const double va[3],
-                                 const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                                 float half_dt, const CubicSplineKernel& kernel,
-                                 const DiffusionPairConstants& d, float hs_a, PairBatch& b) {
-  if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {  // the extruders
-    const bool hydrostatic = d.hydrostatic[0] != 0 || d.hydrostatic[1] != 0 || d.hydrostatic[2] != 0;
-    if (!hydrostatic && src.uniform_m > 0) {  // a full fill's fluid neighbours
-      return fused_continuity<kDiffusion, false, true, false, false, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
-    }
-    if (!hydrostatic) {
-      return fused_continuity<kDiffusion, false, false, false, false, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
-    }
-    return fused_continuity<kDiffusion, true, false, false, false, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
-  }
-  return fused_continuity<kDiffusion, true, false, true, true, true>(src, a, va, nb, n, mi, half_dt, kernel, d, hs_a, b);
+__attribute__((always_inline)) inline double continuity_with(const RecordSource& src, const PairRecord& ra,
+                                                             const std::uint32_t* nb, std::size_t n,
+                                                             float half_dt, const CubicSplineKernel& kernel,
+                                                             const DiffusionPairConstants& d, float hs_a,
+                                                             PairBatch& b) {
+  const bool hydrostatic = d.hydrostatic[0] != 0 || d.hydrostatic[1] != 0 || d.hydrostatic[2] != 0;
+  const bool uniform = src.uniform_m > 0;  // the fluid neighbours, where their mass is one
+  if (hydrostatic && uniform) return fused_continuity<kDiffusion, true, true>(src, ra, nb, n, half_dt, kernel, d, hs_a, b);
+  if (hydrostatic) return fused_continuity<kDiffusion, true, false>(src, ra, nb, n, half_dt, kernel, d, hs_a, b);
+  if (uniform) return fused_continuity<kDiffusion, false, true>(src, ra, nb, n, half_dt, kernel, d, hs_a, b);
+  return fused_continuity<kDiffusion, false, false>(src, ra, nb, n, half_dt, kernel, d, hs_a, b);
 }
 }  // namespace
 
 TWINMIX_PAIR_KERNEL
-double continuity_pairs_from(const PairSource& src, std::size_t a, const double va[3],
-                             const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                             float half_dt, const CubicSplineKernel& kernel,
+double continuity_pairs_from(const RecordSource& src, const PairRecord& ra, const std::uint32_t* nb,
+                             std::size_t n, float half_dt, const CubicSplineKernel& kernel,
                              const DiffusionPairConstants& diffusion, float hs_a, PairBatch& b) {
   if (diffusion.pair_factor > 0) {
-    return continuity_on_axes<true>(src, a, va, nb, n, mi, half_dt, kernel, diffusion, hs_a, b);
+    return continuity_with<true>(src, ra, nb, n, half_dt, kernel, diffusion, hs_a, b);
   }
-  return continuity_on_axes<false>(src, a, va, nb, n, mi, half_dt, kernel, diffusion, hs_a, b);
+  return continuity_with<false>(src, ra, nb, n, half_dt, kernel, diffusion, hs_a, b);
 }
 
-namespace {
-// Loads and extrapolation kernel in one loop, as fused_momentum.
-template <bool kPx, bool kPy, bool kPz>
-__attribute__((always_inline)) inline WallSums fused_wall_extrapolation(
-    const WallSource& src, std::size_t w, const std::uint32_t* __restrict nb, std::size_t n,
-    const MinimumImage& image, const CubicSplineKernel& kernel, PairBatch& b) {
+TWINMIX_PAIR_KERNEL
+WallSums wall_extrapolation_pairs_from(const RecordSource& src, const std::uint32_t q_w[3],
+                                       const std::uint32_t* nb, std::size_t n,
+                                       const CubicSplineKernel& kernel, PairBatch& b) {
   b.resize(n);
-  const double* __restrict x = src.x;
-  const double* __restrict y = src.y;
-  const double* __restrict z = src.z;
-  const double* __restrict p = src.p;
-  const double* __restrict rho = src.rho;
-  const double* __restrict vx = src.vx;
-  const double* __restrict vy = src.vy;
-  const double* __restrict vz = src.vz;
+  load_records(src.records, nb, n, b.records);
+  const std::uint32_t* __restrict qx = b.records.qx.data();
+  const std::uint32_t* __restrict qy = b.records.qy.data();
+  const std::uint32_t* __restrict qz = b.records.qz.data();
+  const float* __restrict vx = b.records.vx.data();
+  const float* __restrict vy = b.records.vy.data();
+  const float* __restrict vz = b.records.vz.data();
+  const float* __restrict p2 = b.records.s0.data();
+  const float* __restrict ir = b.records.s1.data();
   float* __restrict W = b.m.data();
   float* __restrict pw = b.p.data();
   float* __restrict tx = b.tx.data();
@@ -426,37 +414,26 @@ __attribute__((always_inline)) inline WallSums fused_wall_extrapolation(
   float* __restrict wvx = b.vx.data();
   float* __restrict wvy = b.vy.data();
   float* __restrict wvz = b.vz.data();
-  const double period[3] = {image.period[0], image.period[1], image.period[2]};
-  const double half[3] = {image.half[0], image.half[1], image.half[2]};
-  const double xw = x[w], yw = y[w], zw = z[w];
+  const float ux = src.m_per_unit[0], uy = src.m_per_unit[1], uz = src.m_per_unit[2];
+  const std::uint32_t qxa = q_w[0], qya = q_w[1], qza = q_w[2];
   const float h = float(kernel.h()), sigma = float(kernel.sigma());
 #pragma omp simd
   for (std::size_t s = 0; s < n; ++s) {
-    const std::uint32_t j = nb[s];
-    float ex, ey, ez;
-    pair_separation<kPx, kPy, kPz>(xw, yw, zw, x[j], y[j], z[j], period, half, ex, ey, ez);
+    const float ex = FixedPointFrame::delta(qxa, qx[s], ux);
+    const float ey = FixedPointFrame::delta(qya, qy[s], uy);
+    const float ez = FixedPointFrame::delta(qza, qz[s], uz);
     const float wk = cubic_spline_value(std::sqrt(ex * ex + ey * ey + ez * ez), h, sigma);
-    const float rho_w = float(rho[j]) * wk;
-    W[s] = wk, pw[s] = float(p[j]) * wk;
+    const float rho = 1.0f / ir[s];
+    const float rho_w = rho * wk;
+    W[s] = wk, pw[s] = p2[s] * rho * rho * wk;
     tx[s] = rho_w * ex, ty[s] = rho_w * ey, tz[s] = rho_w * ez;
-    wvx[s] = float(vx[j]) * wk, wvy[s] = float(vy[j]) * wk, wvz[s] = float(vz[j]) * wk;
+    wvx[s] = vx[s] * wk, wvy[s] = vy[s] * wk, wvz[s] = vz[s] * wk;
   }
   WallSums out;
   out.w = lane_sum(W, n), out.pw = lane_sum(pw, n);
   out.rho_r_w[0] = lane_sum(tx, n), out.rho_r_w[1] = lane_sum(ty, n), out.rho_r_w[2] = lane_sum(tz, n);
   out.v_w[0] = lane_sum(wvx, n), out.v_w[1] = lane_sum(wvy, n), out.v_w[2] = lane_sum(wvz, n);
   return out;
-}
-}  // namespace
-
-TWINMIX_PAIR_KERNEL
-WallSums wall_extrapolation_pairs_from(const WallSource& src, std::size_t w, const std::uint32_t* nb,
-                                       std::size_t n, const MinimumImage& mi,
-                                       const CubicSplineKernel& kernel, PairBatch& b) {
-  if (mi.period[0] == 0 && mi.period[1] == 0 && mi.period[2] > 0) {  // the extruders
-    return fused_wall_extrapolation<false, false, true>(src, w, nb, n, mi, kernel, b);
-  }
-  return fused_wall_extrapolation<true, true, true>(src, w, nb, n, mi, kernel, b);
 }
 
 }  // namespace twinmix::sph

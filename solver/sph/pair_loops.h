@@ -1,18 +1,20 @@
 // The pair sums of one particle as plain loops over arrays (no virtual call, no std::function), in
 // float over the particle's neighbours, accumulated in double: what the passes of fluid_rates.cpp,
-// continuity.cpp and wall_adami2012.cpp call for each particle. A loader fills a PairBatch from
-// the particle state (separations subtracted in double, as minimum images, then cast), a kernel
-// sums the batch with the terms of terms.h (the fluid pairs' momentum: loads and kernel in one
-// loop). The kernels are compiled for AVX-512 (x86-64-v4), AVX2 (x86-64-v3) and the baseline,
+// continuity.cpp and wall_adami2012.cpp call for each particle. Continuity and momentum read the
+// neighbours' records (pair_records.h: fixed-point positions, an integer subtraction then a
+// cast); the wall extrapolation and the single-layer wall read the state (separations subtracted
+// in double, as minimum images, then cast). Each pair's term is that of terms.h. The kernels are compiled for AVX-512 (x86-64-v4), AVX2 (x86-64-v3) and the baseline,
 // and the loader picks one at run time (docs/performance.md); all give the same bits (no fused
 // multiply-add: solver/CMakeLists.txt).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "solver/sph/domain.h"
+#include "solver/sph/pair_records.h"
 
 #include "solver/sph/density_diffusion.h"
 #include "solver/sph/kernel_cubic_spline.h"
@@ -29,6 +31,7 @@ struct PairBatch {
   std::vector<float> p;               // the wall extrapolation's P_b W
   std::vector<float> vx, vy, vz;      // the wall extrapolation's W v_b
   std::vector<float> tx, ty, tz;      // scratch: each pair's term, summed in double after
+  RecordLanes records;                // the fused loops' neighbours' records
   std::size_t n = 0;
   void resize(std::size_t count);
 };
@@ -60,17 +63,18 @@ void load_differences(const double* vx, const double* vy, const double* vz, std:
 void load_field(const float* field, std::size_t offset, const std::uint32_t* nb, std::size_t n, float* out);
 void load_field(const double* field, std::size_t offset, const std::uint32_t* nb, std::size_t n, float* out);
 
-// What the fused loaders read of each neighbour b: positions, a velocity (b's entry at
-// b - v_offset: the ghost velocity of a wall particle lives in a wall-only array) and the float
-// pair fields (PairFields): mass, P / rho^2, 1 / rho. Where every neighbour has the same mass
-// (the fluid of a scene), uniform_m holds it and the loops read no mass: one load a pair fewer.
-struct PairSource {
-  const double *x, *y, *z;
-  const double *vx, *vy, *vz;
-  std::size_t v_offset;
-  const double* rho;
-  const float *m, *p2, *ir, *hs;
+// What the fused loops read of each neighbour b: its record (pair_records.h: position, the
+// velocity the pass pairs with, two fields), and the mass of the pair terms (a dummy wall
+// particle: its mass at its density) unless every neighbour has the same (the fluid of a scene:
+// uniform_m holds it and the loops read no mass, one load a pair fewer). hs: (D1)'s s_b, read
+// only with a body force.
+struct RecordSource {
+  const PairRecord* records;
+  const float* m;         // m_b at m[b - m_from]
+  std::size_t m_from;
+  const float* hs;
   float uniform_m = 0;  // > 0: every m[b] equals it
+  std::array<float, 3> m_per_unit;  // the records' frame
 };
 // The constants of the momentum kernel.
 struct MomentumPairConstants {
@@ -83,13 +87,12 @@ struct MomentumPairConstants {
 void momentum_pairs(PairBatch& b, float p_over_rho2_a, float inv_rho_a, bool with_pressure,
                     const MomentumPairConstants& k, double acc[3]);
 
-// Pressure and Cleary viscosity, eq. (6), of a's neighbours nb[0..n) read from src (v_b at
-// b - src.v_offset): adds to acc[3]. Loads and kernel in one loop (b: scratch). With wall_chi_pa
-// > 0 (Adami walls' pairs) the wall background pressure of eq. (W1) too.
-void momentum_pairs_from(const PairSource& src, std::size_t a, const double va[3],
-                          const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                          float p_over_rho2_a, float inv_rho_a, const MomentumPairConstants& k,
-                          PairBatch& b, double acc[3], float wall_chi_pa = 0);
+// Pressure and Cleary viscosity, eq. (6), of a's neighbours nb[0..n) read from src's momentum
+// records (s = P / rho^2, 1 / rho), a's own record `ra`: adds to acc[3]. With wall_chi_pa > 0
+// (Adami walls' pairs) the wall background pressure of eq. (W1) too. b: scratch.
+void momentum_pairs_from(const RecordSource& src, const PairRecord& ra, const std::uint32_t* nb,
+                         std::size_t n, const MomentumPairConstants& k, PairBatch& b,
+                         double acc[3], float wall_chi_pa = 0);
 
 // The constants of the density diffusion (D1) in the continuity kernel; pair_factor 0 = none.
 struct DiffusionPairConstants {
@@ -98,26 +101,22 @@ struct DiffusionPairConstants {
 };
 
 // Continuity, eq. (3), with the density diffusion (D1) if diffusion.pair_factor > 0 (hs_a: s_a),
-// over a's neighbours nb[0..n) read from src, at the mid-step separations r_ab - half_dt v_ab,
-// over the pairs within the kernel's support at r_ab (the neighbour list may hold a few just
-// beyond); loads and kernel in one loop (b: scratch).
-double continuity_pairs_from(const PairSource& src, std::size_t a, const double va[3],
-                             const std::uint32_t* nb, std::size_t n, const MinimumImage& mi,
-                             float half_dt, const CubicSplineKernel& kernel,
+// over a's neighbours nb[0..n) read from src's continuity records (s = 1 / rho, rho - rho0), a's
+// own record `ra`, at the mid-step separations r_ab - half_dt v_ab, over the pairs within the
+// kernel's support at r_ab (the neighbour list may hold a few just beyond). b: scratch.
+double continuity_pairs_from(const RecordSource& src, const PairRecord& ra, const std::uint32_t* nb,
+                             std::size_t n, float half_dt, const CubicSplineKernel& kernel,
                              const DiffusionPairConstants& diffusion, float hs_a, PairBatch& b);
 
 // The kernel-weighted sums of the Adami extrapolation of a wall particle (Adami et al. 2012, eq.
-// 27 and 22) over the fluid neighbours nb[0..n) of wall particle w: sum W, sum P W, sum rho W r_wf,
-// sum W v_f. Loads and kernel in one loop (b: scratch).
+// 27 and 22) over its fluid neighbours nb[0..n): sum W, sum P W, sum rho W r_wf, sum W v_f, read
+// from the fluid's momentum records in src (rho = 1 / s1, P = s0 rho^2), q_w the wall particle's
+// position in the records' frame. b: scratch.
 struct WallSums {
   double w = 0, pw = 0, rho_r_w[3] = {0, 0, 0}, v_w[3] = {0, 0, 0};
 };
-// What the extrapolation reads of each fluid neighbour: position, pressure, density, velocity.
-struct WallSource {
-  const double *x, *y, *z, *p, *rho, *vx, *vy, *vz;
-};
-WallSums wall_extrapolation_pairs_from(const WallSource& src, std::size_t w, const std::uint32_t* nb,
-                                       std::size_t n, const MinimumImage& mi,
+WallSums wall_extrapolation_pairs_from(const RecordSource& src, const std::uint32_t q_w[3],
+                                       const std::uint32_t* nb, std::size_t n,
                                        const CubicSplineKernel& kernel, PairBatch& b);
 
 }  // namespace twinmix::sph

@@ -21,9 +21,7 @@ void Simulation::place_at_time_zero() {
   move_walls(particles_, setup_.bodies, setup_.domain, 0);
   find_neighbours();
   update_pressure(particles_, constants_);
-  evaluate_accelerations();
-  particles_.ax.swap(new_rates_.ax), particles_.ay.swap(new_rates_.ay);
-  particles_.az.swap(new_rates_.az);
+  compute_fluid_rates_and_correct(particles_, neighbours_, constants_, 0, pair_fields_);  // a_0
 }
 
 // Stoermer-Verlet (kick-drift-kick) with the density as a second position-like variable
@@ -75,8 +73,7 @@ void Simulation::advance(double dt, std::optional<double> wall_time_s) {
   if (density_filter_due()) filter_density_shepard(particles_, neighbours_, constants_, filtered_rho_);
   update_pressure(particles_, constants_);
   kick(dt / 2);  // v* for the viscous term and the wall's no-slip velocity
-  evaluate_accelerations();
-  correct(dt / 2);
+  accelerate_and_correct(dt / 2);
   last_dt_ = dt;
 }
 
@@ -128,8 +125,8 @@ void Simulation::integrate_density(double dt) {
   for (std::size_t i = 0; i < ps.n_fluid; ++i) ps.rho[i] += dt * ps.drho[i];
 }
 
-void Simulation::evaluate_accelerations() {
-  compute_fluid_rates(particles_, neighbours_, constants_, new_rates_, pair_fields_);
+void Simulation::accelerate_and_correct(double half_dt) {
+  compute_fluid_rates_and_correct(particles_, neighbours_, constants_, half_dt, pair_fields_);
 }
 
 void Simulation::sort_fluid_by_cell() {
@@ -158,19 +155,6 @@ void Simulation::drift(double dt) {
     ps.y[i] = setup_.domain.wrap_position(1, ps.y[i] + dt * ps.vy[i]);
     ps.z[i] = setup_.domain.wrap_position(2, ps.z[i] + dt * ps.vz[i]);
   }
-}
-
-// v_{n+1} = v* + dt/2 (a_{n+1} - a_n) = v_half + dt/2 a_{n+1}; a_{n+1} becomes the current rate.
-void Simulation::correct(double half_dt) {
-  Particles& ps = particles_;
-  Rates& r = new_rates_;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-    ps.vx[i] += half_dt * (r.ax[i] - ps.ax[i]);
-    ps.vy[i] += half_dt * (r.ay[i] - ps.ay[i]);
-    ps.vz[i] += half_dt * (r.az[i] - ps.az[i]);
-  }
-  ps.ax.swap(r.ax), ps.ay.swap(r.ay), ps.az.swap(r.az);
 }
 
 }  // namespace twinmix::sph

@@ -59,11 +59,11 @@ class Simulation {
     const int every = constants_.density_filter_every_steps;
     return every > 0 && (steps_ + 1) % std::size_t(every) == 0;
   }
-  void evaluate_accelerations();        // walls (adami) -> momentum (6)
+  // walls (adami) -> momentum (6) -> v_{n+1} = v* + dt/2 (a_{n+1} - a_n), particle by particle
+  void accelerate_and_correct(double half_dt);
   void kick(double dt);                 // v += dt a (fluid)
   void drift(double dt);
   void scale_fluid_velocity(double factor);  // v *= factor (fluid)  // x += dt v (fluid), wrapped into the periodic box
-  void correct(double half_dt);
   // Stores the fluid in cell order so that neighbours are near in memory; particles keep their id.
   void sort_fluid_by_cell();
 
@@ -79,7 +79,6 @@ class Simulation {
   Constants constants_;
   NeighbourGrid grid_;
   NeighbourList neighbours_;  // every pass of the step reads it
-  Rates new_rates_;
   PairFields pair_fields_;  // scratch of the pair passes
   std::vector<double> filtered_rho_;  // scratch of the density filter
   double time_s_ = 0;

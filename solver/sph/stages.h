@@ -5,17 +5,20 @@
 
 #include "solver/sph/constants.h"
 #include "solver/sph/neighbour_list.h"
+#include "solver/sph/pair_records.h"
 #include "solver/sph/particles.h"
 #include "solver/sph/rigid_motion.h"
 
 namespace twinmix::sph {
 
-// Per-particle float factors of the pair passes, prepared once per pass for the particles that
-// take part (fluid and, where the walls act as dummy particles, wall): the mass the pair terms
-// weigh the particle with, P / rho^2 and 1 / rho. Scratch that a simulation keeps.
+// What the pair passes read of the particles that take part (fluid and, where the walls act as
+// dummy particles, wall), prepared once per pass: each one's record (pair_records.h) and the mass
+// the pair terms weigh it with. Scratch that a simulation keeps.
 struct PairFields {
-  std::vector<float> mass, p_over_rho2, inv_rho;
-  std::vector<float> hydrostatic_scale;  // (rho / rho0)^(2 - gamma), for the density diffusion (D1)
+  std::vector<PairRecord> records;
+  std::vector<float> mass;     // of particles mass_from, mass_from + 1, ...
+  std::size_t mass_from = 0;   // n_fluid where the fluid's mass is one (RecordSource::uniform_m)
+  std::vector<float> hydrostatic_scale;  // (rho / rho0)^(2 - gamma), for (D1); only with a body force
 };
 
 // Accelerations of the fluid particles, written into the given arrays (size n_fluid).
@@ -54,6 +57,11 @@ inline void compute_fluid_rates(Particles& ps, const NeighbourList& list, const 
   PairFields scratch;
   compute_fluid_rates(ps, list, k, out, scratch);
 }
+// The same momentum pass, each fluid particle's new rate a_new used as soon as it is summed by
+// the time step's corrector: v += half_dt (a_new - a) (skipped where half_dt is 0), then a = a_new.
+// The same bits as compute_fluid_rates then the corrector, without an array of new rates.
+void compute_fluid_rates_and_correct(Particles& ps, const NeighbourList& list, const Constants& k,
+                                     double half_dt, PairFields& scratch);
 
 // Shepard filter of the density, a zeroth-order density reinitialisation (Colagrossi & Landrini
 // 2003 use its first-order MLS form): rho_a = sum_b m_b W_ab / sum_b V_b W_ab over the fluid (a

@@ -4,12 +4,10 @@
 
 namespace twinmix::sph {
 
-void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Constants& k) {
+void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Constants& k,
+                             const RecordSource& fluid_records) {
   const std::size_t nw = ps.n_wall();
   const Eigen::Vector3d g = k.body_force_m_s2;
-  const MinimumImage mi(list.domain());
-  const WallSource source{ps.x.data(), ps.y.data(), ps.z.data(), ps.p.data(), ps.rho.data(),
-                          ps.vx.data(), ps.vy.data(), ps.vz.data()};
 #pragma omp parallel
   {
     PairBatch batch;
@@ -20,7 +18,8 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
     for (std::size_t w = 0; w < nw; ++w) {
       const std::size_t i = ps.n_fluid + w;
       const IndexSpan nb = list.fluid_of(i);
-      const WallSums sum = wall_extrapolation_pairs_from(source, i, nb.begin(), nb.size(), mi, k.kernel, batch);
+      const WallSums sum = wall_extrapolation_pairs_from(fluid_records, fluid_records.records[i].q,
+                                                         nb.begin(), nb.size(), k.kernel, batch);
       if (sum.w <= 0) {  // no fluid near: a neutral wall particle
         ps.p[i] = 0;
         ps.rho[i] = k.rho0_kg_m3;
@@ -40,15 +39,13 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
   }
 }
 
-void WallsAdami2012::momentum(const Particles& ps, std::size_t a, IndexSpan walls,
-                              const PairFields& f, const MinimumImage& mi,
+void WallsAdami2012::momentum(const Particles&, std::size_t a, IndexSpan walls,
+                              const PairFields& f, const RecordSource& src, const MinimumImage&,
                               const MomentumPairConstants& pc, const Constants& k, PairBatch& batch,
                               double acc[3]) {
-  // Against the ghost velocity of each wall particle (a wall-only array).
-  const PairSource source = pair_source(ps, ps.ux, ps.uy, ps.uz, ps.n_fluid, f);
-  const double va[3] = {ps.vx[a], ps.vy[a], ps.vz[a]};
-  momentum_pairs_from(source, a, va, walls.begin(), walls.size(), mi, f.p_over_rho2[a], f.inv_rho[a],
-                      pc, batch, acc, float(k.wall_background.chi_pa));  // eq. (W1) where on
+  // The walls' records hold their ghost velocity.
+  momentum_pairs_from(src, f.records[a], walls.begin(), walls.size(), pc, batch, acc,
+                      float(k.wall_background.chi_pa));  // eq. (W1) where on
 }
 
 }  // namespace twinmix::sph

@@ -5,7 +5,7 @@
 namespace twinmix::sph {
 
 void WallsMonaghan2003::momentum(const Particles& ps, std::size_t a, IndexSpan walls,
-                                 const PairFields& f, const MinimumImage& mi,
+                                 const PairFields& f, const RecordSource&, const MinimumImage& mi,
                                  const MomentumPairConstants& pc, const Constants& k,
                                  PairBatch& batch, double acc[3]) {
   load_separations(ps, a, walls, mi, batch);
@@ -13,7 +13,7 @@ void WallsMonaghan2003::momentum(const Particles& ps, std::size_t a, IndexSpan w
   load_field(ps.mass, 0, walls, batch.m);
   std::fill_n(batch.ir.begin(), walls.size(), float(1 / k.rho0_kg_m3));
   // No-slip through the viscous term with the wall's own velocity and density rho0 ...
-  momentum_pairs(batch, 0, f.inv_rho[a], false, pc, acc);
+  momentum_pairs(batch, 0, f.records[a].s[1], false, pc, acc);
   // ... and the repulsion along the wall normal, from the wall particles within the kernel's
   // support (the list may hold a few just beyond it).
   const double support2 = k.kernel.support() * k.kernel.support();

@@ -3,6 +3,7 @@
 // the per-step work they need before the momentum pass.
 #pragma once
 
+#include <algorithm>
 #include <utility>
 
 #include "solver/sph/constants.h"
@@ -20,15 +21,18 @@ struct WallsAdami2012 {
   static constexpr bool kNeedsWallLists = true;  // the extrapolation sums over each wall's fluid
   static constexpr bool kDummyParticles = true;
 
-  // eqs. (27)-(28) and (22)-(23) for every wall particle.
-  static void prepare(Particles& ps, const NeighbourList& list, const Constants& k);
+  // eqs. (27)-(28) and (22)-(23) for every wall particle, from the fluid's momentum records
+  // (fluid_records: the walls' positions placed too).
+  static void prepare(Particles& ps, const NeighbourList& list, const Constants& k,
+                      const RecordSource& fluid_records);
   static double dummy_mass(const Particles& ps, std::size_t b, const Constants& k) {
     return ps.mass[b] * ps.rho[b] / k.rho0_kg_m3;
   }
   // Momentum from a's wall neighbours: pressure and viscosity against the ghost velocity.
   static void momentum(const Particles& ps, std::size_t a, IndexSpan walls, const PairFields& f,
-                       const MinimumImage& mi, const MomentumPairConstants& pc, const Constants& k,
-                       PairBatch& batch, double acc[3]);
+                       const RecordSource& src, const MinimumImage& mi,
+                       const MomentumPairConstants& pc, const Constants& k, PairBatch& batch,
+                       double acc[3]);
 };
 
 // The paper's single layer (Monaghan, Kos & Issa 2003): a repulsive force along the wall normal
@@ -37,11 +41,12 @@ struct WallsMonaghan2003 {
   static constexpr bool kNeedsWallLists = false;
   static constexpr bool kDummyParticles = false;
 
-  static void prepare(Particles&, const NeighbourList&, const Constants&) {}
+  static void prepare(Particles&, const NeighbourList&, const Constants&, const RecordSource&) {}
   static double dummy_mass(const Particles& ps, std::size_t b, const Constants&) { return ps.mass[b]; }
   static void momentum(const Particles& ps, std::size_t a, IndexSpan walls, const PairFields& f,
-                       const MinimumImage& mi, const MomentumPairConstants& pc, const Constants& k,
-                       PairBatch& batch, double acc[3]);
+                       const RecordSource& src, const MinimumImage& mi,
+                       const MomentumPairConstants& pc, const Constants& k, PairBatch& batch,
+                       double acc[3]);
 };
 
 // The particles whose PairFields a pass needs: all (dummy walls are pair partners) or the fluid.
@@ -50,14 +55,34 @@ std::size_t pair_particles(const Particles& ps) {
   return Walls::kDummyParticles ? ps.size() : ps.n_fluid;
 }
 
-// The sources of the fused loaders: positions, the given velocity arrays (entry b - v_offset),
-// and the pair fields.
-inline PairSource pair_source(const Particles& ps, const std::vector<double>& vx,
-                              const std::vector<double>& vy, const std::vector<double>& vz,
-                              std::size_t v_offset, const PairFields& f) {
-  return {ps.x.data(), ps.y.data(), ps.z.data(), vx.data(), vy.data(), vz.data(), v_offset,
-          ps.rho.data(), f.mass.data(), f.p_over_rho2.data(), f.inv_rho.data(),
-          f.hydrostatic_scale.data()};
+// The records' source of a pass over its prepared fields.
+inline RecordSource record_source(const PairFields& f, const FixedPointFrame& frame) {
+  return {f.records.data(), f.mass.data(), f.mass_from, f.hydrostatic_scale.data(), 0, frame.m_per_unit};
+}
+
+// Sizes f's records for particles [0, n) and puts their positions in `frame` into them, in
+// parallel; sets f.mass_from (the masses are kept from particle mass_from on: the walls' only,
+// where every fluid particle has one mass, which the records' source then carries). Throws
+// ParticlesSpreadTooFar where a position lies beyond the frame.
+inline void place_records(const Particles& ps, const FixedPointFrame& frame, std::size_t n, PairFields& f) {
+  f.mass_from = ps.uniform_fluid_mass() > 0 ? std::min(ps.n_fluid, n) : 0;
+  f.records.resize(n), f.mass.resize(n - f.mass_from);
+  bool placed = true;
+#pragma omp parallel for schedule(static) reduction(&& : placed)
+  for (std::size_t i = 0; i < n; ++i) placed = frame.place(ps.x[i], ps.y[i], ps.z[i], f.records[i].q) && placed;
+  if (!placed) throw_beyond_frame();
+}
+
+// Fills the records of particles [first, last) (placed) in parallel: the velocity and the two
+// fields from fill(i, record), the mass of the wall model.
+template <class Walls, class Fill>
+void fill_records(const Particles& ps, const Constants& k, std::size_t first, std::size_t last,
+                  PairFields& f, Fill&& fill) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = first; i < last; ++i) {
+    fill(i, f.records[i]);
+    if (i >= f.mass_from) f.mass[i - f.mass_from] = float(ps.is_fluid(i) ? ps.mass[i] : Walls::dummy_mass(ps, i, k));
+  }
 }
 
 // Calls f(walls) with the wall model of the run as a value of its type.
