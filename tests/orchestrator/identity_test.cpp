@@ -87,8 +87,9 @@ TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
       // in the fine tiers; then the wall background pressure and V = 3 omega R_t in place of the
       // push-out, and the tier fine_10s; then the reduced tier's one set of settings, session 6:
       // a study's id covers its whole file); its smoke runs changed in session 6, when the smoke
-      // tier took the full fills' settings (the wall background pressure, V = 3 omega R_t).
-      {"studies/fig09.json", "smoke", "7084a97009bae13b", {"580e24b986d33c7f", "58370323c05fe12b"},
+      // tier took the full fills' settings (the wall background pressure, V = 3 omega R_t); the
+      // study id again in session 8 (the paper_window tier took the fine tiers' two settings).
+      {"studies/fig09.json", "smoke", "8b858e6bd5b401e0", {"580e24b986d33c7f", "58370323c05fe12b"},
        {"527b7d52c3b982d3", "41912dc7cf950571"}},
       // fig15's id changed in session 6 (a list design, the full point with its own settings).
       {"studies/fig15.json", "", "935ee26f2865ee73", {"3554f88ee2a79f0f", "a0dff5093e350ca3"},
