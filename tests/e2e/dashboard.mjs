@@ -40,7 +40,9 @@ const study = {
   name: 'e2e-kneading',
   description: 'a coarse kneading block for the end-to-end test',
   base: { geometry: { element: 'kneading' }, resolution: { dp_mm: 4.0 },
-          time: { end_s: 3.0, output_every_s: 0.1 },
+          // 8 s of flow: with the step of 2026-12-24 a 3 s run could end between two of the
+          // bar's updates, and the test needs to see one in between.
+          time: { end_s: 8.0, output_every_s: 0.1 },
           // dp 4 mm leaves the 1.5 mm clearances unresolved: the study tiers' bounds at such
           // resolutions (studies/*.json, docs/trends.md), so that the run computes to the end.
           stability: { max_density_deviation: 0.5, max_wall_penetration_dp: 100 } },
@@ -102,7 +104,13 @@ try {
   await page.setViewportSize({ width: 1200, height: 900 });
   const pageErrors = [];
   page.on('pageerror', (e) => pageErrors.push(String(e)));
-  page.on('requestfailed', (r) => { if (!r.url().includes('/api/events')) pageErrors.push(`request failed: ${r.url()}`); });
+  // A request that fails counts, but not one the browser itself aborted because the test moved
+  // the page on (page.goto while a poll or a curve fetch was in flight: net::ERR_ABORTED); a
+  // dropped or refused connection reads otherwise (net::ERR_CONNECTION_RESET, ERR_EMPTY_RESPONSE).
+  page.on('requestfailed', (r) => {
+    const why = (r.failure() && r.failure().errorText) || '';
+    if (!r.url().includes('/api/events') && why !== 'net::ERR_ABORTED') pageErrors.push(`request failed: ${r.url()} (${why})`);
+  });
   await page.goto(url);
   await page.waitForSelector('#spec');
   if (!(await page.evaluate(() => typeof window.uPlot === 'function'))) throw new Error('uPlot did not load from /vendor/');
