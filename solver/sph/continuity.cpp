@@ -22,10 +22,9 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
   });
   fields.hydrostatic_scale.resize(hydrostatic ? n : 0);
   if (hydrostatic) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_in_owner_shares(ps.n_fluid, 0, n, [&](std::size_t i) {
       fields.hydrostatic_scale[i] = float(k.eos.hydrostatic_gradient_scale(ps.rho[i]));
-    }
+    });
   }
   const RecordSource source = record_source(fields, frame);
   RecordSource fluid_source = source;  // the fluid neighbours: one mass for all, where it is so
@@ -39,10 +38,9 @@ void density_rate_pass(const Particles& ps, const NeighbourList& list, const Con
 #pragma omp parallel
   {
     PairBatch batch;
-    // Chunks taken in turn: where another load slows one core, static halves leave the other
-    // waiting (13 % on 2 threads; 4 % dearer on a quiet machine, docs/performance.md). Each
-    // particle's sum is the same either way.
-#pragma omp for schedule(dynamic, 256)
+    // Static shares, those of the records' fill and of the list's build (owner_shares.h): a
+    // thread reads the records and lists it wrote. Each particle's sum is the same either way.
+#pragma omp for schedule(static)
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
       const PairRecord& ra = fields.records[a];
       const IndexSpan fluid = list.fluid_of(a);

@@ -41,10 +41,9 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
 #pragma omp parallel
   {
     PairBatch batch;
-    // Chunks taken in turn: where another load slows one core, static halves leave the other
-    // waiting (13 % on 2 threads; 4 % dearer on a quiet machine, docs/performance.md). Each
-    // particle's sum is the same either way.
-#pragma omp for schedule(dynamic, 256)
+    // Static shares, those of the records' fill and of the list's build (owner_shares.h): a
+    // thread reads the records and lists it wrote. Each particle's sum is the same either way.
+#pragma omp for schedule(static)
     for (std::size_t a = 0; a < ps.n_fluid; ++a) {
       double acc[3] = {k.body_force_m_s2.x(), k.body_force_m_s2.y(), k.body_force_m_s2.z()};
       const IndexSpan nb = list.fluid_of(a);

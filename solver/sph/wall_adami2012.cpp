@@ -11,10 +11,9 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
 #pragma omp parallel
   {
     PairBatch batch;
-    // Chunks taken in turn: where another load slows one core, static halves leave the other
-    // waiting (13 % on 2 threads; 4 % dearer on a quiet machine, docs/performance.md). Each
+    // Static shares of the walls, those of the wall blocks of the list (owner_shares.h). Each
     // particle's sum is the same either way.
-#pragma omp for schedule(dynamic, 256)
+#pragma omp for schedule(static)
     for (std::size_t w = 0; w < nw; ++w) {
       const std::size_t i = ps.n_fluid + w;
       const IndexSpan nb = list.fluid_of(i);

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <utility>
 
 #include "solver/sph/constants.h"
 #include "solver/sph/neighbour_list.h"
+#include "solver/sph/owner_shares.h"
 #include "solver/sph/pair_loops.h"
 #include "solver/sph/particles.h"
 #include "solver/sph/stages.h"
@@ -67,10 +69,11 @@ inline RecordSource record_source(const PairFields& f, const FixedPointFrame& fr
 inline void place_records(const Particles& ps, const FixedPointFrame& frame, std::size_t n, PairFields& f) {
   f.mass_from = ps.uniform_fluid_mass() > 0 ? std::min(ps.n_fluid, n) : 0;
   f.records.resize(n), f.mass.resize(n - f.mass_from);
-  bool placed = true;
-#pragma omp parallel for schedule(static) reduction(&& : placed)
-  for (std::size_t i = 0; i < n; ++i) placed = frame.place(ps.x[i], ps.y[i], ps.z[i], f.records[i].q) && placed;
-  if (!placed) throw_beyond_frame();
+  std::atomic<bool> beyond{false};
+  for_each_in_owner_shares(ps.n_fluid, 0, n, [&](std::size_t i) {
+    if (!frame.place(ps.x[i], ps.y[i], ps.z[i], f.records[i].q)) beyond.store(true, std::memory_order_relaxed);
+  });
+  if (beyond.load()) throw_beyond_frame();
 }
 
 // Fills the records of particles [first, last) (placed) in parallel: the velocity and the two
@@ -78,11 +81,10 @@ inline void place_records(const Particles& ps, const FixedPointFrame& frame, std
 template <class Walls, class Fill>
 void fill_records(const Particles& ps, const Constants& k, std::size_t first, std::size_t last,
                   PairFields& f, Fill&& fill) {
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = first; i < last; ++i) {
+  for_each_in_owner_shares(ps.n_fluid, first, last, [&](std::size_t i) {
     fill(i, f.records[i]);
     if (i >= f.mass_from) f.mass[i - f.mass_from] = float(ps.is_fluid(i) ? ps.mass[i] : Walls::dummy_mass(ps, i, k));
-  }
+  });
 }
 
 // Calls f(walls) with the wall model of the run as a value of its type.
