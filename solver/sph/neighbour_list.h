@@ -6,8 +6,9 @@
 //
 // The lists are built in the grid's cell order (fluid, then walls), so that the particles of a cell
 // share one gathering of their stencil's candidates, and stored in fixed blocks of kBlock
-// particles of that order, each with its own storage: the blocks are built in parallel and the
-// layout does not depend on the number of threads. For a fluid particle the list holds its fluid
+// particles of that order (the fluid's blocks, then the walls', none holding both), each with its
+// own storage: the blocks are built in parallel and the layout does not depend on the number of
+// threads. For a fluid particle the list holds its fluid
 // neighbours, then its wall neighbours; for a wall particle (built only when the wall model asks
 // for it) its fluid neighbours.
 #pragma once
@@ -68,7 +69,9 @@ class NeighbourList {
   Domain domain_;
   std::vector<Block> blocks_;  // storage kept from build to build
   std::size_t n_blocks_ = 0;   // in use
-  std::vector<std::uint32_t> rank_;  // each particle's place in the build order
+  // Each particle's slot: its place in the build order, the walls' counted from the first block
+  // after the fluid's (block = slot / kBlock).
+  std::vector<std::uint32_t> rank_;
 };
 
 }  // namespace twinmix::sph
