@@ -39,7 +39,8 @@ void BM_FluidRates(benchmark::State& state) {
   sph::NeighbourList list;
   list.build(s.particles, grid, true);
   sph::Rates rates;
-  for (auto _ : state) sph::compute_fluid_rates(s.particles, list, k, rates);
+  const sph::WallKinematics walls;  // at rest
+  for (auto _ : state) sph::compute_fluid_rates(s.particles, list, k, walls, rates);
   state.SetItemsProcessed(state.iterations() * s.particles.size());
 }
 

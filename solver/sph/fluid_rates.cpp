@@ -4,17 +4,14 @@
 namespace twinmix::sph {
 namespace {
 
-// The momentum records of particles [first, last): the velocity of the viscous term (a wall's
-// ghost velocity, Adami), P / rho^2 and 1 / rho, once per step instead of once per pair.
+// The momentum records of particles [first, last): the velocity of the viscous term (a wall's,
+// its ghost velocity, Adami, is Walls::prepare's), P / rho^2 and 1 / rho, once per step instead
+// of once per pair.
 template <class Walls>
 void fill_momentum_records(const Particles& ps, const Constants& k, std::size_t first,
                            std::size_t last, PairFields& f) {
   fill_records<Walls>(ps, k, first, last, f, [&](std::size_t i, PairRecord& r) {
-    const bool fluid = ps.is_fluid(i);
-    const std::size_t w = i - ps.n_fluid;
-    r.v[0] = float(fluid ? ps.vx[i] : ps.ux[w]);
-    r.v[1] = float(fluid ? ps.vy[i] : ps.uy[w]);
-    r.v[2] = float(fluid ? ps.vz[i] : ps.uz[w]);
+    if (ps.is_fluid(i)) r.v[0] = float(ps.vx[i]), r.v[1] = float(ps.vy[i]), r.v[2] = float(ps.vz[i]);
     const double inv_rho = 1 / ps.rho[i];
     r.s[0] = float(ps.p[i] * inv_rho * inv_rho);
     r.s[1] = float(inv_rho);
@@ -23,14 +20,14 @@ void fill_momentum_records(const Particles& ps, const Constants& k, std::size_t 
 
 // store(a, acc) takes each fluid particle's acceleration as soon as it is summed.
 template <class Walls, class Store>
-void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k, PairFields& fields,
-                   Store&& store) {
+void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
+                   const WallKinematics& walls, PairFields& fields, Store&& store) {
   const FixedPointFrame frame(list.domain());
   const std::size_t n = pair_particles<Walls>(ps);
   place_records(ps, frame, n, fields);
   fill_momentum_records<Walls>(ps, k, 0, ps.n_fluid, fields);
   const RecordSource all = record_source(fields, frame);
-  Walls::prepare(ps, list, k, all);                          // the walls' fields from the fluid's
+  Walls::prepare(ps, list, k, walls, all, fields);           // the walls' fields from the fluid's
   fill_momentum_records<Walls>(ps, k, ps.n_fluid, n, fields);  // then the walls' records
   const MinimumImage mi(list.domain());
   RecordSource fluid = all;
@@ -56,11 +53,11 @@ void momentum_pass(Particles& ps, const NeighbourList& list, const Constants& k,
 
 }  // namespace
 
-void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out,
-                         PairFields& scratch) {
+void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k,
+                         const WallKinematics& walls, Rates& out, PairFields& scratch) {
   out.resize(ps.n_fluid);
-  with_wall_model(k.wall_model, [&](auto walls) {
-    momentum_pass<decltype(walls)>(ps, list, k, scratch, [&](std::size_t a, const double acc[3]) {
+  with_wall_model(k.wall_model, [&](auto model) {
+    momentum_pass<decltype(model)>(ps, list, k, walls, scratch, [&](std::size_t a, const double acc[3]) {
       out.ax[a] = acc[0], out.ay[a] = acc[1], out.az[a] = acc[2];
     });
   });
@@ -69,9 +66,9 @@ void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constan
 // Safe in place: the pass reads every other particle's velocity from its records, made before
 // the loop, and a's own before a's store.
 void compute_fluid_rates_and_correct(Particles& ps, const NeighbourList& list, const Constants& k,
-                                     double half_dt, PairFields& scratch) {
-  with_wall_model(k.wall_model, [&](auto walls) {
-    momentum_pass<decltype(walls)>(ps, list, k, scratch, [&](std::size_t a, const double acc[3]) {
+                                     const WallKinematics& walls, double half_dt, PairFields& scratch) {
+  with_wall_model(k.wall_model, [&](auto model) {
+    momentum_pass<decltype(model)>(ps, list, k, walls, scratch, [&](std::size_t a, const double acc[3]) {
       if (half_dt > 0) {
         ps.vx[a] += half_dt * (acc[0] - ps.ax[a]);
         ps.vy[a] += half_dt * (acc[1] - ps.ay[a]);

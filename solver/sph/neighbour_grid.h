@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "solver/sph/domain.h"
+#include "solver/sph/index_buffer.h"
 #include "solver/sph/pair_loops.h"
 #include "solver/sph/particles.h"
 
@@ -38,23 +39,6 @@ struct ParticlesCrowded : ParticlesSpreadTooFar {
   ParticlesCrowded(const std::string& what, std::size_t particle_index)
       : ParticlesSpreadTooFar(what), particle(particle_index) {}
   std::size_t particle;
-};
-
-// A growing buffer of particle indices, filled by NeighbourGrid::append_*. Its storage only grows,
-// by a fiftieth at a time (a neighbour list's blocks keep theirs from step to step, so their size
-// settles near the largest they needed: the slack is memory, since the list is most of it).
-struct IndexBuffer {
-  std::vector<std::uint32_t> j;
-  std::size_t n = 0;
-  // Room for `extra` more indices after the n held.
-  std::uint32_t* room(std::size_t extra) {
-    if (n + extra > j.size()) {
-      const std::size_t size = std::max(j.size() + j.size() / 50, n + extra + 256);
-      j.reserve(size);  // exactly: resize alone would double the capacity
-      j.resize(size);
-    }
-    return j.data() + n;
-  }
 };
 
 class NeighbourGrid {

@@ -58,7 +58,7 @@ std::size_t NeighbourList::pairs() const {
 
 std::size_t NeighbourList::bytes() const {
   std::size_t n = 0;
-  for (const Block& b : blocks_) n += 4 * (b.j.j.capacity() + b.offset.capacity());
+  for (const Block& b : blocks_) n += b.j.resident_bytes() + 4 * b.offset.capacity();
   return n;
 }
 

@@ -47,7 +47,7 @@ class NeighbourList {
 
   const Domain& domain() const { return domain_; }
   std::size_t pairs() const;  // stored pairs, all particles
-  std::size_t bytes() const;  // storage held
+  std::size_t bytes() const;  // storage resident (an upper bound: the pages written)
 
  private:
   // Particle k of the block: fluid neighbours j[offset[2k] .. offset[2k + 1]), wall neighbours
@@ -63,7 +63,7 @@ class NeighbourList {
     const std::size_t r = rank_[i];
     const Block& b = blocks_[r / kBlock];
     const std::size_t k = 2 * (r % kBlock) + part;
-    return {b.j.j.data() + b.offset[k], b.offset[k + 1] - b.offset[k]};
+    return {b.j.data() + b.offset[k], b.offset[k + 1] - b.offset[k]};
   }
 
   Domain domain_;

@@ -29,11 +29,7 @@ void Particles::add_wall(double px, double py, double pz, double nxw, double nyw
 
 void Particles::finalise() {
   ax.assign(n_fluid, 0), ay.assign(n_fluid, 0), az.assign(n_fluid, 0), drho.assign(n_fluid, 0);
-  const std::size_t nw = n_wall();
   nx = nx0, ny = ny0, nz = nz0;
-  wax.assign(nw, 0), way.assign(nw, 0), waz.assign(nw, 0);
-  ux.assign(nw, 0), uy.assign(nw, 0), uz.assign(nw, 0);
-  svx.assign(nw, 0), svy.assign(nw, 0), svz.assign(nw, 0);
 }
 
 double Particles::uniform_fluid_mass() const {

@@ -22,14 +22,13 @@ struct Particles {
   std::vector<double> ax, ay, az;  // acceleration at the current state, m/s^2
   std::vector<double> drho;        // density rate, kg/m^3/s
 
-  // Walls only, index w = i - n_fluid.
+  // Walls only, index w = i - n_fluid. Their acceleration and surface velocity are computed when
+  // a wall model asks (WallKinematics), the Adami ghost velocity goes into the momentum pass's
+  // records: none is stored here.
   std::vector<double> x0, y0, z0;      // rest position of the wall particle in its body, m
   std::vector<double> nx0, ny0, nz0;   // rest unit normal, pointing into the fluid
   std::vector<double> nx, ny, nz;      // current unit normal
-  std::vector<double> wax, way, waz;   // wall acceleration, m/s^2 (Adami pressure extrapolation)
   std::vector<double> depth;           // rest distance below the wall surface along the normal, m
-  std::vector<double> svx, svy, svz;   // velocity of the wall surface point above the particle
-  std::vector<double> ux, uy, uz;      // ghost velocity for the viscous term (Adami no-slip)
   std::vector<std::uint16_t> body;     // index of the rigid body the particle belongs to
 
   std::size_t size() const { return x.size(); }
@@ -55,9 +54,7 @@ struct Particles {
     f("rho", ps.rho), f("p", ps.p), f("mass", ps.mass), f("id", ps.id);
     f("ax", ps.ax), f("ay", ps.ay), f("az", ps.az), f("drho", ps.drho);
     f("x0", ps.x0), f("y0", ps.y0), f("z0", ps.z0), f("nx0", ps.nx0), f("ny0", ps.ny0);
-    f("nz0", ps.nz0), f("nx", ps.nx), f("ny", ps.ny), f("nz", ps.nz), f("wax", ps.wax);
-    f("way", ps.way), f("waz", ps.waz), f("depth", ps.depth), f("svx", ps.svx);
-    f("svy", ps.svy), f("svz", ps.svz), f("ux", ps.ux), f("uy", ps.uy), f("uz", ps.uz);
+    f("nz0", ps.nz0), f("nx", ps.nx), f("ny", ps.ny), f("nz", ps.nz), f("depth", ps.depth);
     f("body", ps.body);
   }
 };

@@ -18,10 +18,11 @@ Simulation::Simulation(const scene::Scene& scene, Setup setup)
 }
 
 void Simulation::place_at_time_zero() {
-  move_walls(particles_, setup_.bodies, setup_.domain, 0);
+  walls_ = WallKinematics(setup_.bodies, 0);
+  move_walls(particles_, walls_, setup_.domain);
   find_neighbours();
   update_pressure(particles_, constants_);
-  compute_fluid_rates_and_correct(particles_, neighbours_, constants_, 0, pair_fields_);  // a_0
+  compute_fluid_rates_and_correct(particles_, neighbours_, constants_, walls_, 0, pair_fields_);  // a_0
 }
 
 // Stoermer-Verlet (kick-drift-kick) with the density as a second position-like variable
@@ -45,6 +46,7 @@ void Simulation::step(double t_stop) {
 
 std::size_t Simulation::settle(double duration_s, double damping_s) {
   hold_walls_still(particles_);
+  walls_ = WallKinematics();
   std::size_t taken = 0;
   for (double t = 0; t < duration_s; ++taken) {
     double dt = stable_time_step(particles_, constants_);
@@ -63,10 +65,13 @@ std::size_t Simulation::settle(double duration_s, double damping_s) {
 void Simulation::advance(double dt, std::optional<double> wall_time_s) {
   kick(dt / 2);
   drift(dt);
-  if (wall_time_s) move_walls(particles_, setup_.bodies, setup_.domain, *wall_time_s);
+  if (wall_time_s) {
+    walls_ = WallKinematics(setup_.bodies, *wall_time_s);
+    move_walls(particles_, walls_, setup_.domain);
+  }
   find_neighbours();
   if (constants_.wall_push_out &&
-      push_fluid_out_of_walls(particles_, neighbours_, constants_.dp_m) > 0) {
+      push_fluid_out_of_walls(particles_, neighbours_, walls_, constants_.dp_m) > 0) {
     build_neighbour_list();  // the moved ones' cells and neighbours
   }
   integrate_density(dt);
@@ -95,6 +100,7 @@ void Simulation::restore(Particles state, double time_s, std::size_t steps, doub
   });
   particles_ = std::move(state);
   time_s_ = time_s, steps_ = steps, last_dt_ = last_dt;
+  walls_ = WallKinematics(setup_.bodies, time_s);  // where the saved state's last step put them
   build_neighbour_list();  // grid() at the restored positions
 }
 
@@ -126,7 +132,7 @@ void Simulation::integrate_density(double dt) {
 }
 
 void Simulation::accelerate_and_correct(double half_dt) {
-  compute_fluid_rates_and_correct(particles_, neighbours_, constants_, half_dt, pair_fields_);
+  compute_fluid_rates_and_correct(particles_, neighbours_, constants_, walls_, half_dt, pair_fields_);
 }
 
 void Simulation::sort_fluid_by_cell() {

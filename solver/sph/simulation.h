@@ -75,6 +75,7 @@ class Simulation {
   std::size_t most_fluid_per_cell() const;
 
   Setup setup_;  // bodies and domain; its particles are moved into particles_
+  WallKinematics walls_;  // the walls' motion at the time they were last placed (still: settling)
   Particles particles_;
   Constants constants_;
   NeighbourGrid grid_;

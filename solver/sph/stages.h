@@ -8,6 +8,7 @@
 #include "solver/sph/pair_records.h"
 #include "solver/sph/particles.h"
 #include "solver/sph/rigid_motion.h"
+#include "solver/sph/wall_kinematics.h"
 
 namespace twinmix::sph {
 
@@ -27,13 +28,12 @@ struct Rates {
   void resize(std::size_t n) { ax.resize(n), ay.resize(n), az.resize(n); }
 };
 
-// Places every wall particle by its body's rigid motion at time t: position, velocity,
-// acceleration and normal. Wall positions are never integrated.
-void move_walls(Particles& ps, const std::vector<RigidMotion>& bodies, const Domain& domain,
-                double t);
+// Places every wall particle by its body's rigid motion at the kinematics' time (moving walls):
+// position, velocity and normal. Wall positions are never integrated.
+void move_walls(Particles& ps, const WallKinematics& walls, const Domain& domain);
 
-// Holds every wall particle still where it is: its velocity, its surface's velocity and its
-// acceleration zero (the settled start, Simulation::settle).
+// Holds every wall particle still where it is: its velocity zero (the settled start,
+// Simulation::settle, with WallKinematics() for the walls' acceleration and surface velocity).
 void hold_walls_still(Particles& ps);
 
 // Pressure from density by the equation of state, eq. (4), for the fluid particles.
@@ -50,18 +50,20 @@ inline void compute_density_rate(const Particles& ps, const NeighbourList& list,
 }
 
 // Momentum (6) for every fluid particle, with the walls of the chosen model (walls.h), after the
-// model's own work on the wall particles (the Adami extrapolation).
-void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out,
-                         PairFields& scratch);
-inline void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k, Rates& out) {
+// model's own work on the wall particles (the Adami extrapolation, with the walls' kinematics;
+// the walls' ghost velocities are left in scratch's records).
+void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k,
+                         const WallKinematics& walls, Rates& out, PairFields& scratch);
+inline void compute_fluid_rates(Particles& ps, const NeighbourList& list, const Constants& k,
+                                const WallKinematics& walls, Rates& out) {
   PairFields scratch;
-  compute_fluid_rates(ps, list, k, out, scratch);
+  compute_fluid_rates(ps, list, k, walls, out, scratch);
 }
 // The same momentum pass, each fluid particle's new rate a_new used as soon as it is summed by
 // the time step's corrector: v += half_dt (a_new - a) (skipped where half_dt is 0), then a = a_new.
 // The same bits as compute_fluid_rates then the corrector, without an array of new rates.
 void compute_fluid_rates_and_correct(Particles& ps, const NeighbourList& list, const Constants& k,
-                                     double half_dt, PairFields& scratch);
+                                     const WallKinematics& walls, double half_dt, PairFields& scratch);
 
 // Shepard filter of the density, a zeroth-order density reinitialisation (Colagrossi & Landrini
 // 2003 use its first-order MLS form): rho_a = sum_b m_b W_ab / sum_b V_b W_ab over the fluid (a
@@ -84,7 +86,8 @@ void filter_density_shepard(Particles& ps, const NeighbourList& list, const Cons
 // plane of a nearest wall particle on the next disc while in the free space
 // (analysis::kInsideToleranceDp): the quarter spacing leaves it alone.
 constexpr double kPushOutBeyond_dp = 0.25;
-std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourList& list, double dp_m);
+std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourList& list,
+                                    const WallKinematics& walls, double dp_m);
 
 // Time step: eq. (7) with the acceleration criterion k sqrt(h / |a|max).
 double stable_time_step(const Particles& ps, const Constants& k);

@@ -5,7 +5,8 @@
 namespace twinmix::sph {
 
 void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Constants& k,
-                             const RecordSource& fluid_records) {
+                             const WallKinematics& walls, const RecordSource& fluid_records,
+                             PairFields& f) {
   const std::size_t nw = ps.n_wall();
   const Eigen::Vector3d g = k.body_force_m_s2;
 #pragma omp parallel
@@ -19,21 +20,23 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
       const IndexSpan nb = list.fluid_of(i);
       const WallSums sum = wall_extrapolation_pairs_from(fluid_records, fluid_records.records[i].q,
                                                          nb.begin(), nb.size(), k.kernel, batch);
+      const Eigen::Vector3d v_s = walls.surface_velocity(ps, w);
+      float* ghost = f.records[i].v;
       if (sum.w <= 0) {  // no fluid near: a neutral wall particle
         ps.p[i] = 0;
         ps.rho[i] = k.rho0_kg_m3;
-        ps.ux[w] = ps.svx[w], ps.uy[w] = ps.svy[w], ps.uz[w] = ps.svz[w];
+        ghost[0] = float(v_s.x()), ghost[1] = float(v_s.y()), ghost[2] = float(v_s.z());
         continue;
       }
-      const Eigen::Vector3d a_w(ps.wax[w], ps.way[w], ps.waz[w]);
+      const Eigen::Vector3d a_w = walls.acceleration(ps, w);
       const Eigen::Vector3d rho_r_w(sum.rho_r_w[0], sum.rho_r_w[1], sum.rho_r_w[2]);  // r_wf = r_w - r_f
       ps.p[i] = (sum.pw + (g - a_w).dot(rho_r_w)) / sum.w;  // eq. (27)
       ps.rho[i] = k.eos.density(ps.p[i]);                   // eq. (28)
       // eq. (22)-(23): ghost velocity 2 v_surface - u_extrapolated, so that the velocity
       // interpolated across the surface is the surface's own.
-      ps.ux[w] = 2 * ps.svx[w] - sum.v_w[0] / sum.w;
-      ps.uy[w] = 2 * ps.svy[w] - sum.v_w[1] / sum.w;
-      ps.uz[w] = 2 * ps.svz[w] - sum.v_w[2] / sum.w;
+      ghost[0] = float(2 * v_s.x() - sum.v_w[0] / sum.w);
+      ghost[1] = float(2 * v_s.y() - sum.v_w[1] / sum.w);
+      ghost[2] = float(2 * v_s.z() - sum.v_w[2] / sum.w);
     }
   }
 }

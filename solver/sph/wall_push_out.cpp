@@ -3,7 +3,8 @@
 
 namespace twinmix::sph {
 
-std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourList& list, double dp_m) {
+std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourList& list,
+                                    const WallKinematics& walls, double dp_m) {
   const Domain& domain = list.domain();
   const MinimumImage mi(domain);
   std::size_t moved = 0;
@@ -25,8 +26,8 @@ std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourList& list, do
     ps.x[i] = domain.wrap_position(0, ps.x[i] + depth_m * nx);
     ps.y[i] = domain.wrap_position(1, ps.y[i] + depth_m * ny);
     ps.z[i] = domain.wrap_position(2, ps.z[i] + depth_m * nz);
-    const double vn = (ps.vx[i] - ps.svx[w]) * nx + (ps.vy[i] - ps.svy[w]) * ny +
-                      (ps.vz[i] - ps.svz[w]) * nz;
+    const Eigen::Vector3d v_s = walls.surface_velocity(ps, w);
+    const double vn = (ps.vx[i] - v_s.x()) * nx + (ps.vy[i] - v_s.y()) * ny + (ps.vz[i] - v_s.z()) * nz;
     if (vn < 0) ps.vx[i] -= vn * nx, ps.vy[i] -= vn * ny, ps.vz[i] -= vn * nz;
     ++moved;
   }

@@ -13,6 +13,7 @@
 #include "solver/sph/pair_loops.h"
 #include "solver/sph/particles.h"
 #include "solver/sph/stages.h"
+#include "solver/sph/wall_kinematics.h"
 
 namespace twinmix::sph {
 
@@ -23,10 +24,12 @@ struct WallsAdami2012 {
   static constexpr bool kNeedsWallLists = true;  // the extrapolation sums over each wall's fluid
   static constexpr bool kDummyParticles = true;
 
-  // eqs. (27)-(28) and (22)-(23) for every wall particle, from the fluid's momentum records
-  // (fluid_records: the walls' positions placed too).
+  // eqs. (27)-(28) for every wall particle's pressure and density, from the fluid's momentum
+  // records (fluid_records: the walls' positions placed too) and the walls' accelerations; its
+  // no-slip ghost velocity, eqs. (22)-(23), into its record in f (the momentum pass's, whose
+  // viscous term alone reads it).
   static void prepare(Particles& ps, const NeighbourList& list, const Constants& k,
-                      const RecordSource& fluid_records);
+                      const WallKinematics& walls, const RecordSource& fluid_records, PairFields& f);
   static double dummy_mass(const Particles& ps, std::size_t b, const Constants& k) {
     return ps.mass[b] * ps.rho[b] / k.rho0_kg_m3;
   }
@@ -43,7 +46,8 @@ struct WallsMonaghan2003 {
   static constexpr bool kNeedsWallLists = false;
   static constexpr bool kDummyParticles = false;
 
-  static void prepare(Particles&, const NeighbourList&, const Constants&, const RecordSource&) {}
+  static void prepare(Particles&, const NeighbourList&, const Constants&, const WallKinematics&,
+                      const RecordSource&, PairFields&) {}
   static double dummy_mass(const Particles& ps, std::size_t b, const Constants&) { return ps.mass[b]; }
   static void momentum(const Particles& ps, std::size_t a, IndexSpan walls, const PairFields& f,
                        const RecordSource& src, const MinimumImage& mi,

@@ -36,7 +36,7 @@ std::vector<double> density_rates_at_rest(sph::Setup& s, const sph::Constants& k
   list.build(s.particles, grid, k.wall_model == sph::WallModel::Adami2012);
   sph::update_pressure(s.particles, k);
   sph::Rates rates;
-  sph::compute_fluid_rates(s.particles, list, k, rates);
+  sph::compute_fluid_rates(s.particles, list, k, sph::WallKinematics(), rates);  // walls at rest
   std::vector<double> drho;
   sph::compute_density_rate(s.particles, list, k, 1e-6, drho);
   return drho;

@@ -87,6 +87,7 @@ Vec3 velocity(const sph::Particles& ps, std::size_t i) { return {ps.vx[i], ps.vy
 struct Prepared {
   sph::Setup setup;
   sph::Constants k;
+  sph::WallKinematics walls;  // at t = 0.4 s
 };
 
 // The state the step's passes see: walls placed at t, pressure from density.
@@ -97,8 +98,9 @@ Prepared prepared(const std::string& wall_model, const Case& c = {}) {
   EXPECT_GT(k.density_diffusion.delta, 0);  // the default: (D1) is part of the rates checked
   EXPECT_EQ(k.hydrostatic_density_gradient_kg_m4.norm() > 0, c.gravity);
   EXPECT_EQ(s.particles.uniform_fluid_mass() > 0, !c.unequal_masses);
-  Prepared p{std::move(s), k};
-  sph::move_walls(p.setup.particles, p.setup.bodies, p.setup.domain, 0.4);
+  Prepared p{std::move(s), k, {}};
+  p.walls = sph::WallKinematics(p.setup.bodies, 0.4);
+  sph::move_walls(p.setup.particles, p.walls, p.setup.domain);
   sph::update_pressure(p.setup.particles, p.k);
   return p;
 }
@@ -114,7 +116,8 @@ void expect_rates_match_brute_force(const std::string& wall_model, const Case& c
   list.build(ps, grid, adami);
 
   sph::Rates rates;
-  sph::compute_fluid_rates(ps, list, k, rates);  // after the Adami extrapolation of the walls
+  sph::PairFields fields;  // the momentum pass's records: the walls' ghost velocities
+  sph::compute_fluid_rates(ps, list, k, p.walls, rates, fields);  // after the Adami extrapolation of the walls
   const double dt = 1e-5;
   std::vector<double> drho;
   sph::compute_density_rate(ps, list, k, dt, drho);  // with the walls' extrapolated density
@@ -126,7 +129,7 @@ void expect_rates_match_brute_force(const std::string& wall_model, const Case& c
       const std::size_t i = ps.n_fluid + w;
       double sw = 0, spw = 0, scale = 0;
       Vec3 srr = Vec3::Zero(), sv = Vec3::Zero();
-      const Vec3 g_minus_a = k.body_force_m_s2 - Vec3(ps.wax[w], ps.way[w], ps.waz[w]);
+      const Vec3 g_minus_a = k.body_force_m_s2 - p.walls.acceleration(ps, w);
       for (std::size_t f = 0; f < ps.n_fluid; ++f) {
         const Vec3 r = separation(ps, p.setup.domain, i, f);
         if (r.norm() >= R) continue;
@@ -137,7 +140,8 @@ void expect_rates_match_brute_force(const std::string& wall_model, const Case& c
       if (sw <= 0) continue;
       ++wall_checked;
       EXPECT_NEAR(ps.p[i], (spw + g_minus_a.dot(srr)) / sw, 1e-5 * scale / sw) << "wall " << w;
-      EXPECT_NEAR(ps.ux[w], 2 * ps.svx[w] - sv.x() / sw, 1e-5 * 0.1) << "wall " << w;
+      EXPECT_NEAR(fields.records[i].v[0], 2 * p.walls.surface_velocity(ps, w).x() - sv.x() / sw, 1e-5 * 0.1)
+          << "wall " << w;
     }
     EXPECT_GT(wall_checked, std::size_t(kNx * kNz));
   }
@@ -166,7 +170,8 @@ void expect_rates_match_brute_force(const std::string& wall_model, const Case& c
             k.density_diffusion.pair_factor(k.h_m, k.c_m_s), m_b / ps.rho[b], ps.rho[a] - ps.rho[b],
             k.hydrostatic_density_gradient_kg_m4.dot(r_mid) * s_ab, F_mid);
         d += c + diffusion, d_scale += std::abs(c) + std::abs(diffusion);
-        const Vec3 u_ab = wall ? Vec3(velocity(ps, a) - Vec3(ps.ux[w], ps.uy[w], ps.uz[w])) : v_ab;
+        const float* ghost = fields.records[b].v;  // checked against eqs. (22)-(23) above
+        const Vec3 u_ab = wall ? Vec3(velocity(ps, a) - Vec3(ghost[0], ghost[1], ghost[2])) : v_ab;
         term = sph::pressure_acceleration(m_b, ps.p[a], ps.rho[a], ps.p[b], ps.rho[b], r, F) +
                k.viscosity.acceleration(m_b, mu, ps.rho[a], mu, ps.rho[b], u_ab, r, r.squaredNorm(), F);
         if (wall) {  // eq. (W1)

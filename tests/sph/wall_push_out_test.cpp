@@ -47,12 +47,16 @@ sph::Setup wall_and(const std::vector<std::array<double, 4>>& fluid) {
   return s;
 }
 
-std::size_t push(sph::Setup& s) {
+// The walls at rest, or translating at surface_vy along y (their surface's velocity).
+std::size_t push(sph::Setup& s, double surface_vy = 0) {
   sph::NeighbourGrid grid;
   grid.build(s.particles, s.domain, 3 * kDp_m);
   sph::NeighbourList list;
   list.build(s.particles, grid, false);
-  return sph::push_fluid_out_of_walls(s.particles, list, kDp_m);
+  sph::RigidMotion body;
+  body.velocity_m_s = Eigen::Vector3d(0, surface_vy, 0);
+  s.bodies = {body};
+  return sph::push_fluid_out_of_walls(s.particles, list, sph::WallKinematics(s.bodies, 0), kDp_m);
 }
 
 }  // namespace
@@ -89,8 +93,7 @@ TEST(WallPushOut, RemovesOnlyTheVelocityIntoTheWallRelativeToTheSurface) {
   for (const auto& [surface_vy, vy, expected_vy] :
        {std::array<double, 3>{1.0, -2.0, 1.0}, std::array<double, 3>{-3.0, -0.5, -0.5}}) {
     sph::Setup s = wall_and({{2.2e-3, -1.1e-3, 5.3e-3, vy}});
-    for (auto& v : s.particles.svy) v = surface_vy;
-    EXPECT_EQ(push(s), 1u);
+    EXPECT_EQ(push(s, surface_vy), 1u);
     EXPECT_NEAR(s.particles.y[0], 0, 1e-15);
     EXPECT_NEAR(s.particles.vy[0], expected_vy, 1e-15) << "surface at " << surface_vy;
   }
