@@ -14,6 +14,7 @@ Simulation::Simulation(const scene::Scene& scene, Setup setup)
       particles_(std::move(setup_.particles)),
       constants_(derive_constants(scene, setup_)) {
   particles_.finalise();
+  WallKinematics::check_bodies(setup_.bodies, setup_.domain);
   place_at_time_zero();
 }
 

@@ -1,10 +1,29 @@
 #include "solver/sph/wall_kinematics.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace twinmix::sph {
 
 WallKinematics::WallKinematics(const std::vector<RigidMotion>& bodies, double t_s)
     : bodies_(bodies), state_(bodies.size()), t_s_(t_s) {
   for (std::size_t b = 0; b < bodies.size(); ++b) state_[b] = bodies[b].state(t_s);
+}
+
+void WallKinematics::check_bodies(const std::vector<RigidMotion>& bodies, const Domain& domain) {
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (bodies[b].omega_rad_s == 0) continue;
+    for (int a = 0; a < 3; ++a) {
+      if (!domain.periodic[a]) continue;
+      for (int other = 0; other < 3; ++other) {
+        if (other != a && bodies[b].axis[other] != 0) {
+          throw std::invalid_argument("wall body " + std::to_string(b) +
+                                      " rotates about an axis that is not the domain's periodic axis " +
+                                      std::string(1, char('x' + a)));
+        }
+      }
+    }
+  }
 }
 
 WallKinematics::Placement WallKinematics::place(const Particles& ps, std::size_t w) const {

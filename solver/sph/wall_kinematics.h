@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "solver/sph/domain.h"
 #include "solver/sph/particles.h"
 #include "solver/sph/rigid_motion.h"
 
@@ -22,6 +23,11 @@ class WallKinematics {
   WallKinematics() = default;
   // Every body's motion at time t_s (a copy of the bodies: a few numbers each).
   WallKinematics(const std::vector<RigidMotion>& bodies, double t_s);
+
+  // Throws std::invalid_argument unless every rotating body turns about the domain's periodic
+  // axis, where it has one (no rotating body with two): what lets acceleration() and
+  // surface_velocity() use the wrapped positions.
+  static void check_bodies(const std::vector<RigidMotion>& bodies, const Domain& domain);
 
   bool still() const { return bodies_.empty(); }
   double time_s() const { return t_s_; }

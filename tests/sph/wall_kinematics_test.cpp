@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <vector>
 
 #include "solver/sph/stages.h"
@@ -70,6 +71,18 @@ TEST(WallKinematics, WallsHeldStillHaveNoAccelerationAndASurfaceAtRest) {
     EXPECT_EQ(still.surface_velocity(s.ps, w), Eigen::Vector3d::Zero());
     EXPECT_EQ(s.ps.vx[s.ps.n_fluid + w], 0);
   }
+}
+
+TEST(WallKinematics, RefusesABodyRotatingAboutAnAxisOtherThanThePeriodicOne) {
+  Scene s = rotating_walls();
+  EXPECT_NO_THROW(WallKinematics::check_bodies(s.bodies, s.domain));  // about z, periodic in z
+  s.bodies[0].axis = Eigen::Vector3d(0, 0.6, 0.8);
+  EXPECT_THROW(WallKinematics::check_bodies(s.bodies, s.domain), std::invalid_argument);
+  s.bodies[0].omega_rad_s = 0;  // a body that does not rotate may have any axis
+  EXPECT_NO_THROW(WallKinematics::check_bodies(s.bodies, s.domain));
+  s.domain.periodic = {false, false, false};  // nothing wraps
+  s.bodies[0].omega_rad_s = 1;
+  EXPECT_NO_THROW(WallKinematics::check_bodies(s.bodies, s.domain));
 }
 
 }  // namespace
