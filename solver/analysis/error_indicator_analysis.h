@@ -1,6 +1,11 @@
 // The run's own error indicators, gathered at every output (always on; a few passes over the
-// fluid per output): RunResult::error_indicators.
+// fluid per output): RunResult::error_indicators, and their history over the outputs (when and
+// where the density strays most, how fast the fastest particle goes and where it is, how many
+// particles are inside a solid): RunResult::diagnostics["error_history"].
 #pragma once
+
+#include <array>
+#include <vector>
 
 #include "solver/analysis/analysis.h"
 
@@ -25,6 +30,17 @@ class ErrorIndicatorAnalysis : public Analysis {
   std::size_t last_inside_ = 0, last_escaped_ = 0;
   double last_output_s_ = 0;
   double max_speed_m_s_ = 0;  // the fastest fluid particle over the outputs
+  // One entry per output: t, the largest |rho / rho0 - 1| and its particle's position, the fastest
+  // speed and its particle's position, the count inside a solid (-1 when not counted: non-finite
+  // particles).
+  struct Sample {
+    double t_s, density_deviation, speed_m_s;
+    std::array<double, 3> densest_at_m, fastest_at_m;
+    long long inside;
+  };
+  std::vector<Sample> history_;
+  nlohmann::json history_state() const;
+  void restore_history(const nlohmann::json& rows);
 };
 
 }  // namespace twinmix::analysis

@@ -212,3 +212,59 @@ TEST(Pipeline, ParaViewsDefaultXdmfReaderSeesOneCellPerParticle) {
   EXPECT_NE(text.find(expected), std::string::npos) << text;
 }
 
+
+// The error indicators' history (diagnostics.error_history): one sample at t = 0 and at every
+// output, whose largest values are the indicators' maxima and whose last is the final state; the
+// positions are those of particles in the box; and a run resumed from the analyses' state at an
+// output (as from a checkpoint) ends with the same history, to the bit, as one that never stopped.
+TEST(Pipeline, ErrorHistoryHasEveryOutputAndSurvivesAResume) {
+  const scene::Scene sc = scene_with({{"mixing", false}, {"clearances", false}});
+  std::vector<double> x0;
+  const json whole = run(sc, std::string(), x0);
+  const json& h = whole.at("diagnostics").at("error_history");
+  const json& e = whole.at("error_indicators");
+  ASSERT_EQ(h.at("t_s").size(), 5u);
+  for (const char* key : {"density_deviation", "densest_at_mm", "max_speed_m_s", "fastest_at_mm",
+                          "particles_inside_solid"}) {
+    ASSERT_EQ(h.at(key).size(), 5u) << key;
+  }
+  double largest_deviation = 0, largest_speed = 0;
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_NEAR(h["t_s"][k].get<double>(), 0.01 * k, 1e-12);
+    largest_deviation = std::max(largest_deviation, h["density_deviation"][k].get<double>());
+    largest_speed = std::max(largest_speed, h["max_speed_m_s"][k].get<double>());
+    EXPECT_EQ(h["particles_inside_solid"][k], 0);
+    const double lo_mm[3] = {-6, -6, 30}, side_mm = kN * kDp * 1e3;  // the periodic box
+    for (const char* at : {"densest_at_mm", "fastest_at_mm"}) {
+      ASSERT_EQ(h[at][k].size(), 3u);
+      for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_GE(h[at][k][axis].get<double>(), lo_mm[axis] - 1e-9) << at;
+        EXPECT_LE(h[at][k][axis].get<double>(), lo_mm[axis] + side_mm + 1e-9) << at;
+      }
+    }
+  }
+  EXPECT_GT(largest_deviation, 0);
+  EXPECT_EQ(largest_deviation, e.at("max_density_deviation").get<double>());
+  EXPECT_EQ(largest_speed, e.at("max_speed_m_s").get<double>());
+  EXPECT_EQ(h["density_deviation"][4].get<double>(), e.at("final_density_deviation").get<double>());
+  EXPECT_EQ(h["max_speed_m_s"][4].get<double>(), e.at("final_max_speed_m_s").get<double>());
+
+  // Stopped after the second output: the analyses' state, then new analyses restored from it.
+  sph::Simulation sim(sc, flow_box());
+  auto first = analysis::make_analyses(sc, sim);
+  for (auto& a : first) a->at_output(sim);
+  for (int k = 1; k <= 2; ++k) {
+    while (sim.time() < 0.01 * k) sim.step(0.01 * k);
+    for (auto& a : first) a->at_output(sim);
+  }
+  auto resumed = analysis::make_analyses(sc, sim);
+  ASSERT_EQ(resumed.size(), first.size());
+  for (std::size_t a = 0; a < first.size(); ++a) resumed[a]->restore(first[a]->state());
+  for (int k = 3; k <= 4; ++k) {
+    while (sim.time() < 0.01 * k) sim.step(0.01 * k);
+    for (auto& a : resumed) a->at_output(sim);
+  }
+  twinmix::io::RunResult result;
+  for (auto& a : resumed) a->finish(sim, result, std::string());
+  EXPECT_EQ(json(result).at("diagnostics").at("error_history"), h);
+}
