@@ -13,8 +13,8 @@ namespace {
 constexpr const char* kUsage = R"(usage: twinmix COMMAND [ARGS]    (twinmix --version: the build)
 
 commands:
-  validate CASE [--dp MM] [--wall adami|monaghan|both] [--json] [--threads N]
-                          analytic flows: poiseuille, couette, taylor-couette, annulus
+  validate CASE [--dp MM] [--wall adami|monaghan|both] [--json] [--threads N] [--with JSON]
+                          analytic flows: poiseuille, couette, taylor-couette, annulus, spin-up
   run SCENE.json --out DIR [--threads N] [--progress bar|jsonl] [--checkpoint-every-s S]
                           one SPH run; writes DIR/result.json (and DIR/checkpoint.h5 every
                           S wall seconds, default 600; a run started again resumes from it)

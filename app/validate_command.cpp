@@ -21,8 +21,8 @@ int validate_command(const Args& args) {
       args.empty() ? std::nullopt : scene::parse_word(args[0], validation::kCases);
   if (!flow) {
     if (!args.empty()) std::cerr << "twinmix validate: unknown case '" << args[0] << "'\n";
-    std::cerr << "usage: twinmix validate poiseuille|couette|taylor-couette|annulus [--dp MM] "
-                 "[--wall adami|monaghan|both] [--json] [--threads N]\n";
+    std::cerr << "usage: twinmix validate poiseuille|couette|taylor-couette|annulus|spin-up [--dp MM] "
+                 "[--wall adami|monaghan|both] [--json] [--threads N] [--with JSON]\n";
     return 2;
   }
   const bool json = has_flag(args, "--json");
@@ -32,6 +32,11 @@ int validate_command(const Args& args) {
   if (!one && wall != kBothWallModels) {
     throw std::invalid_argument("--wall must be adami, monaghan or both");
   }
+  // --with: a merge patch of the case's scene, e.g. '{"wall": {"background_pressure_over_b": 0.0679}}'.
+  const nlohmann::json with = has_flag(args, "--with")
+                                  ? nlohmann::json::parse(flag_value(args, "--with", "{}"))
+                                  : nlohmann::json::object();
+  if (!with.is_object()) throw std::invalid_argument("--with must be a JSON object (a merge patch of the scene)");
   const int threads = threads_flag(args);
   if (threads > 0) omp_set_num_threads(threads);
   std::vector<double> ladder = validation::default_ladder(*flow);
@@ -46,7 +51,7 @@ int validate_command(const Args& args) {
   }
   for (const auto& model : models) {
     for (double dp : ladder) {
-      const validation::CaseResult r = validation::run_case(*flow, dp, model);
+      const validation::CaseResult r = validation::run_case(*flow, dp, model, with);
       if (json) {
         std::cout << r.to_json().dump() << std::endl;
       } else {

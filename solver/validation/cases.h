@@ -11,13 +11,17 @@
 namespace twinmix::validation {
 
 // The analytic flows, by the word `twinmix validate` takes.
-enum class Case { Poiseuille, Couette, TaylorCouette, Annulus };
+// spin-up: Taylor-Couette start-up across the extruder's channel (the screw's root and the
+// barrel, water, omega = 1 rad/s), compared mid-transient: the near-wall viscous flow of the
+// studies' impellers, where the other cases are slow flows at steady state or in a 1 mm channel.
+enum class Case { Poiseuille, Couette, TaylorCouette, Annulus, SpinUp };
 NLOHMANN_JSON_SERIALIZE_ENUM(Case, {{Case::Poiseuille, "poiseuille"},
                                     {Case::Couette, "couette"},
                                     {Case::TaylorCouette, "taylor-couette"},
-                                    {Case::Annulus, "annulus"}})
+                                    {Case::Annulus, "annulus"},
+                                    {Case::SpinUp, "spin-up"}})
 inline constexpr Case kCases[] = {Case::Poiseuille, Case::Couette, Case::TaylorCouette,
-                                  Case::Annulus};
+                                  Case::Annulus, Case::SpinUp};
 
 struct CaseResult {
   Case flow = Case::Poiseuille;
@@ -35,6 +39,16 @@ struct CaseResult {
   double linf_error = 0;  // max |v - v_exact| / max |v_exact|
   double max_density_deviation = 0;  // max |rho / rho0 - 1| at the end
   int threads = 1;
+  nlohmann::json with = nlohmann::json::object();  // the merge patch the case ran with
+  // The profile across the flow (y for the channel, r for the annuli), in 10 bins between the
+  // walls: each bin's centre (mm), particles, and mean speed of the fluid and of the exact flow
+  // (mm/s), so that a level's error can be placed (beside a wall or in the bulk).
+  struct Bin {
+    double at_mm = 0;
+    std::size_t particles = 0;
+    double speed_mm_s = 0, exact_speed_mm_s = 0;
+  };
+  std::vector<Bin> profile;
 
   nlohmann::json to_json() const;
 };
@@ -45,7 +59,10 @@ nlohmann::json case_scene(Case flow, double dp_mm, scene::WallModel wall_model);
 // Resolutions run when --dp is not given, coarsest first.
 std::vector<double> default_ladder(Case flow);
 
-// Runs the case and compares with the analytic solution at the end time.
-CaseResult run_case(Case flow, double dp_mm, scene::WallModel wall_model);
+// Runs the case and compares with the analytic solution at the end time. with: a JSON merge patch
+// (RFC 7386) of the case's scene, to measure what a setting does to the error (for example the
+// wall background pressure); empty = the case as it is.
+CaseResult run_case(Case flow, double dp_mm, scene::WallModel wall_model,
+                    const nlohmann::json& with = nlohmann::json::object());
 
 }  // namespace twinmix::validation

@@ -38,3 +38,23 @@ INSTANTIATE_TEST_SUITE_P(Cases, Validation,
                          });
 
 }  // namespace
+
+// --with: a merge patch of the case's scene is applied and recorded; a bad value is refused with
+// the field's name, as a scene's would be.
+TEST(Validation, WithPatchesTheSceneRecordsItAndRefusesBadValues) {
+  const nlohmann::json patch = {{"physics", {{"density_diffusion_delta", 0.0}}}};
+  const auto plain = run_case(Case::Couette, 0.1, twinmix::scene::WallModel::Adami2012);
+  const auto patched = run_case(Case::Couette, 0.1, twinmix::scene::WallModel::Adami2012, patch);
+  EXPECT_EQ(patched.with, patch);
+  EXPECT_EQ(patched.to_json().at("with"), patch);
+  EXPECT_NE(patched.l2_error, plain.l2_error);  // the term is off: another flow
+  ASSERT_EQ(patched.profile.size(), 10u);
+  for (const auto& bin : patched.profile) EXPECT_GT(bin.particles, 0u);
+  try {
+    run_case(Case::Couette, 0.1, twinmix::scene::WallModel::Adami2012,
+             {{"wall", {{"background_pressure_over_b", 5.0}}}});
+    FAIL() << "a value out of range was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("wall.background_pressure_over_b"), std::string::npos) << e.what();
+  }
+}
