@@ -32,15 +32,19 @@ std::pair<double, std::size_t> fastest(const sph::Particles& ps) {
 
 double largest_speed_m_s(const sph::Particles& ps) { return fastest(ps).first; }
 
-std::array<double, 3> position_m(const sph::Particles& ps, std::size_t i) {
-  if (ps.n_fluid == 0) return {0, 0, 0};
-  return {ps.x[i], ps.y[i], ps.z[i]};
+nlohmann::json position_mm(const sph::Particles& ps, std::size_t i) {
+  if (ps.n_fluid == 0) return {0.0, 0.0, 0.0};
+  return {ps.x[i] * 1e3, ps.y[i] * 1e3, ps.z[i] * 1e3};
 }
 
-nlohmann::json positions_mm(const std::vector<std::array<double, 3>>& at_m) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& p : at_m) out.push_back({p[0] * 1e3, p[1] * 1e3, p[2] * 1e3});
-  return out;
+// The columns of the history, empty.
+nlohmann::json empty_history() {
+  nlohmann::json h = nlohmann::json::object();
+  for (const char* key : {"t_s", "density_deviation", "densest_at_mm", "max_speed_m_s",
+                          "fastest_at_mm", "particles_inside_solid"}) {
+    h[key] = nlohmann::json::array();
+  }
+  return h;
 }
 
 }  // namespace
@@ -49,7 +53,8 @@ ErrorIndicatorAnalysis::ErrorIndicatorAnalysis(const sph::Simulation& sim, Exact
     : exact_depth_(std::move(exact_depth)),
       mass0_kg_(fluid_mass(sim.particles())),
       volume0_m3_(fluid_volume(sim.particles())),
-      fluid0_(sim.particles().n_fluid) {}
+      fluid0_(sim.particles().n_fluid),
+      history_(empty_history()) {}
 
 void ErrorIndicatorAnalysis::at_output(const sph::Simulation& sim) {
   const sph::Particles& ps = sim.particles();
@@ -60,8 +65,7 @@ void ErrorIndicatorAnalysis::at_output(const sph::Simulation& sim) {
   const auto [speed_m_s, fastest_i] = fastest(ps);
   max_density_deviation_ = std::max(max_density_deviation_, deviation);
   max_speed_m_s_ = std::max(max_speed_m_s_, speed_m_s);
-  Sample sample{sim.time(), deviation, speed_m_s, position_m(ps, densest),
-                position_m(ps, fastest_i), -1};
+  nlohmann::json inside = nullptr;
   const double dv = std::abs(fluid_volume(ps) / volume0_m3_ - 1);
   if (std::isfinite(dv)) max_volume_change_ = std::max(max_volume_change_, dv);
   if (count_non_finite(ps) == 0) {
@@ -70,9 +74,14 @@ void ErrorIndicatorAnalysis::at_output(const sph::Simulation& sim) {
     last_inside_ = p.inside, last_escaped_ = p.escaped;
     max_inside_ = std::max(max_inside_, p.inside);
     max_escaped_ = std::max(max_escaped_, p.escaped);
-    sample.inside = static_cast<long long>(p.inside);
+    inside = p.inside;
   }
-  history_.push_back(sample);
+  history_["t_s"].push_back(sim.time());
+  history_["density_deviation"].push_back(deviation);
+  history_["densest_at_mm"].push_back(position_mm(ps, densest));
+  history_["max_speed_m_s"].push_back(speed_m_s);
+  history_["fastest_at_mm"].push_back(position_mm(ps, fastest_i));
+  history_["particles_inside_solid"].push_back(inside);
 }
 
 void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, io::RunResult& result,
@@ -103,25 +112,12 @@ void ErrorIndicatorAnalysis::finish(const sph::Simulation& sim, io::RunResult& r
                     : "nearest wall particle within dp, fluid behind its tangent plane by more "
                       "than 0.25 dp; escaped: more than dp outside the wall box along a "
                       "non-periodic axis"}};
-  nlohmann::json t_s = nlohmann::json::array(), deviation = t_s, speed = t_s, inside = t_s;
-  std::vector<std::array<double, 3>> densest, fastest_at;
-  for (const Sample& s : history_) {
-    t_s.push_back(s.t_s), deviation.push_back(s.density_deviation), speed.push_back(s.speed_m_s);
-    inside.push_back(s.inside < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.inside));
-    densest.push_back(s.densest_at_m), fastest_at.push_back(s.fastest_at_m);
-  }
-  result.diagnostics["error_history"] = {
-      {"t_s", t_s},
-      {"density_deviation", deviation},
-      {"densest_at_mm", positions_mm(densest)},
-      {"max_speed_m_s", speed},
-      {"fastest_at_mm", positions_mm(fastest_at)},
-      {"particles_inside_solid", inside},
-      {"reading",
-       "at every output: the largest |rho / rho0 - 1| over the fluid and the position (x, y, z, "
-       "mm; z wrapped into the periodic length) of its particle, the fastest fluid particle's "
-       "speed and position, the count inside a solid (null where non-finite particles stopped "
-       "the count); docs/analysis.md"}};
+  result.diagnostics["error_history"] = history_;
+  result.diagnostics["error_history"]["reading"] =
+      "at every output: the largest |rho / rho0 - 1| over the fluid and the position (x, y, z, "
+      "mm; z wrapped into the periodic length) of its particle, the fastest fluid particle's "
+      "speed and position, the count inside a solid (null where non-finite particles stopped "
+      "the count); docs/analysis.md";
 }
 
 nlohmann::json ErrorIndicatorAnalysis::state() const {
@@ -130,7 +126,7 @@ nlohmann::json ErrorIndicatorAnalysis::state() const {
           {"max_volume_change", max_volume_change_}, {"max_inside", max_inside_},
           {"max_escaped", max_escaped_},   {"last_inside", last_inside_},
           {"last_escaped", last_escaped_}, {"last_output_s", last_output_s_},
-          {"max_speed_m_s", max_speed_m_s_}, {"history", history_state()}};
+          {"max_speed_m_s", max_speed_m_s_}, {"history", history_}};
 }
 
 void ErrorIndicatorAnalysis::restore(const nlohmann::json& s) {
@@ -140,33 +136,9 @@ void ErrorIndicatorAnalysis::restore(const nlohmann::json& s) {
   s.at("max_escaped").get_to(max_escaped_), s.at("last_inside").get_to(last_inside_);
   s.at("last_escaped").get_to(last_escaped_), s.at("last_output_s").get_to(last_output_s_);
   s.at("max_speed_m_s").get_to(max_speed_m_s_);
-  restore_history(s.value("history", nlohmann::json::array()));
-}
-
-// The history as rows of 9 numbers (t, deviation, speed, densest x y z, fastest x y z, inside),
-// which round-trip exactly through the checkpoint's CBOR.
-nlohmann::json ErrorIndicatorAnalysis::history_state() const {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const Sample& h : history_) {
-    rows.push_back({h.t_s, h.density_deviation, h.speed_m_s, h.densest_at_m[0], h.densest_at_m[1],
-                    h.densest_at_m[2], h.fastest_at_m[0], h.fastest_at_m[1], h.fastest_at_m[2],
-                    h.inside});
-  }
-  return rows;
-}
-
-// A checkpoint written before the history was kept has none: the resumed run's history then
-// starts at the resume.
-void ErrorIndicatorAnalysis::restore_history(const nlohmann::json& rows) {
-  history_.clear();
-  for (const nlohmann::json& r : rows) {
-    history_.push_back({r.at(0).get<double>(),
-                        r.at(1).get<double>(),
-                        r.at(2).get<double>(),
-                        {r.at(3).get<double>(), r.at(4).get<double>(), r.at(5).get<double>()},
-                        {r.at(6).get<double>(), r.at(7).get<double>(), r.at(8).get<double>()},
-                        r.at(9).get<long long>()});
-  }
+  // A checkpoint written before the history was kept has none: the resumed run's history then
+  // starts at the resume.
+  history_ = s.value("history", empty_history());
 }
 
 }  // namespace twinmix::analysis

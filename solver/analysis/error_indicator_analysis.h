@@ -4,9 +4,6 @@
 // particles are inside a solid): RunResult::diagnostics["error_history"].
 #pragma once
 
-#include <array>
-#include <vector>
-
 #include "solver/analysis/analysis.h"
 
 namespace twinmix::analysis {
@@ -30,17 +27,11 @@ class ErrorIndicatorAnalysis : public Analysis {
   std::size_t last_inside_ = 0, last_escaped_ = 0;
   double last_output_s_ = 0;
   double max_speed_m_s_ = 0;  // the fastest fluid particle over the outputs
-  // One entry per output: t, the largest |rho / rho0 - 1| and its particle's position, the fastest
-  // speed and its particle's position, the count inside a solid (-1 when not counted: non-finite
-  // particles).
-  struct Sample {
-    double t_s, density_deviation, speed_m_s;
-    std::array<double, 3> densest_at_m, fastest_at_m;
-    long long inside;
-  };
-  std::vector<Sample> history_;
-  nlohmann::json history_state() const;
-  void restore_history(const nlohmann::json& rows);
+  // diagnostics["error_history"] as it is built, one entry per output in each column (t, the
+  // largest |rho / rho0 - 1| and its particle's position in mm, the fastest speed and its
+  // particle's position, the count inside a solid or null where non-finite particles stopped it);
+  // checkpointed as it is (its doubles round-trip through the checkpoint's CBOR).
+  nlohmann::json history_;
 };
 
 }  // namespace twinmix::analysis
