@@ -98,8 +98,9 @@ std::string dry_run_table(const ExpandedStudy& study, const std::vector<CostEsti
   }
   out << "estimated cost: " << general(total) << " core-s in all, " << general(to_run)
       << " core-s still to run (measured model, docs/performance.md: steps x (fluid x "
-      << kCoreSecondsPerFluidParticleStep << " + wall x " << kCoreSecondsPerWallParticleStep
-      << ") s x " << kRunOverBenchStepCost << " + setup)\n";
+      << kAdamiStepCost.per_fluid_particle_s << " + wall x " << kAdamiStepCost.per_wall_particle_s
+      << ", single-layer walls: fluid x " << kSingleLayerStepCost.per_fluid_particle_s << " + wall x "
+      << kSingleLayerStepCost.per_wall_particle_s << ") s x " << kRunOverBenchStepCost << " + setup)\n";
   return out.str();
 }
 

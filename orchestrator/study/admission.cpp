@@ -102,7 +102,8 @@ std::vector<StudyError> admit(const ExpandedStudy& study, const AdmissionLimits&
       continue;
     }
     const double core_seconds = estimate_core_seconds(std::size_t(e.fluid_particles),
-                                                      std::size_t(e.wall_particles), e.steps);
+                                                      std::size_t(e.wall_particles), e.steps,
+                                                      resolution.scene.wall.model);
     if (limits.max_core_seconds > 0 && core_seconds > limits.max_core_seconds) {
       errors.push_back({"points[" + std::to_string(i) + "]", "time.end_s",
                         run + count(e.steps) + " steps of " + figure(e.time_step_s * 1e6) +

@@ -7,9 +7,11 @@
 
 namespace twinmix::orchestrator {
 
-double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps) {
-  const double per_step = double(fluid_particles) * kCoreSecondsPerFluidParticleStep +
-                          double(wall_particles) * kCoreSecondsPerWallParticleStep;
+double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps,
+                             scene::WallModel walls) {
+  const StepCost cost = step_cost(walls);
+  const double per_step = double(fluid_particles) * cost.per_fluid_particle_s +
+                          double(wall_particles) * cost.per_wall_particle_s;
   return steps * per_step * kRunOverBenchStepCost +
          double(fluid_particles + wall_particles) * kCoreSecondsPerParticleSetup;
 }
@@ -27,7 +29,8 @@ CostEstimate estimate_cost(const nlohmann::json& resolved_scene) {
     out.particles_wall = std::size_t(e.wall_particles);
     out.time_step_s = e.time_step_s;
     out.steps = e.steps;
-    out.core_seconds = estimate_core_seconds(out.particles_fluid, out.particles_wall, out.steps);
+    out.core_seconds = estimate_core_seconds(out.particles_fluid, out.particles_wall, out.steps,
+                                             resolution.scene.wall.model);
   } catch (const std::exception& e) {
     out.error = e.what();
   }

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "solver/scene/scene.h"
+
 namespace twinmix::orchestrator {
 
 struct CostEstimate {
@@ -21,12 +23,21 @@ struct CostEstimate {
 
 // One core's seconds per step, per fluid particle (the list's fluid scan, continuity and momentum
 // passes, integration) and per wall particle (placement, the walls' fluid lists, the adami
-// extrapolation), and per particle for building the setup (geometry, sampling, layers): relative
-// least squares over `twinmix bench --threads 1` at dp 4 to 0.6 mm on the kneading block, 7k to
-// 1.0M particles (2026-12-24, the records' step; residuals -1.8 % to +2.5 %,
-// docs/performance.md). Read the pair as a model, not as the cost of a wall particle.
-constexpr double kCoreSecondsPerFluidParticleStep = 0.726e-6;
-constexpr double kCoreSecondsPerWallParticleStep = 0.158e-6;
+// extrapolation or the single layer's boundary force), and per particle for building the setup
+// (geometry, sampling, layers): relative least squares over `twinmix bench --threads 1` at dp 4
+// to 0.6 mm on the kneading block, 7k to 1.0M particles (2026-12-24, the records' step;
+// residuals -1.8 % to +2.5 %), and for the single layer over `twinmix bench --scene` of the
+// kneading block with `wall.model` monaghan at dp 3 to 0.75 mm (2026-12-25; residuals -1.9 % to
+// +1.5 %; docs/performance.md, "Cost model"). Read each pair as a model, not as the cost of a
+// wall particle.
+struct StepCost {
+  double per_fluid_particle_s, per_wall_particle_s;
+};
+constexpr StepCost kAdamiStepCost{0.726e-6, 0.158e-6};
+constexpr StepCost kSingleLayerStepCost{0.645e-6, 0.902e-6};
+constexpr StepCost step_cost(scene::WallModel model) {
+  return model == scene::WallModel::Monaghan2003 ? kSingleLayerStepCost : kAdamiStepCost;
+}
 constexpr double kCoreSecondsPerParticleSetup = 13.3e-6;
 // A whole run's step against the bench's bare step from rest (its outputs, the stability check
 // every 50 steps, a developed flow). Measured back to back on 2026-12-21: the fig09 smoke runs
@@ -34,8 +45,10 @@ constexpr double kCoreSecondsPerParticleSetup = 13.3e-6;
 // (it was 1.11 with the double step, whose outputs were the same: docs/performance.md).
 constexpr double kRunOverBenchStepCost = 1.0;
 
-// steps x (fluid and wall particle costs) x run overhead + setup, in seconds of one core.
-double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps);
+// steps x (fluid and wall particle costs of the wall model) x run overhead + setup, in seconds of
+// one core.
+double estimate_core_seconds(std::size_t fluid_particles, std::size_t wall_particles, double steps,
+                             scene::WallModel walls);
 
 CostEstimate estimate_cost(const nlohmann::json& resolved_scene);
 
