@@ -163,6 +163,7 @@ int run_study(const orc::ExpandedStudy& study, const std::string& db, const Args
   options.runs_root = flag_value(args, "--runs-dir", "");
   options.checkpoint_every_s =
       number_flag(args, "--checkpoint-every-s", run::kDefaultCheckpointEveryS, 0, 1e9);
+  options.only_study_id = study.study_id;
   orc::Scheduler scheduler(store, std::move(backend.backend), options);
   scheduler.set_listener([](const orc::SchedulerEvent& e) {
     if (e.kind == orc::SchedulerEvent::Kind::Error)

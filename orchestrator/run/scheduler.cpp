@@ -204,7 +204,7 @@ void Scheduler::launch_queued() {
   while (!stopping_ && backend_->free_slots() > requests.size()) {
     std::optional<ClaimedRun> claim;
     try {
-      claim = store_.claim_next(backend_->name());
+      claim = store_.claim_next(backend_->name(), options_.only_study_id);
     } catch (const std::exception& e) {
       // A locked database: launch what is already claimed (it is `running` in the store and
       // would otherwise be left there with no process behind it) and claim more next tick.

@@ -43,6 +43,10 @@ struct SchedulerOptions {
   std::chrono::milliseconds progress_flush{500};  // progress is written at most this often
   // How often runs are checked for a cancellation made by another process (twinmix study cancel).
   std::chrono::milliseconds cancel_check{2000};
+  // Empty: run every queued run of the database (the service). A study id: only that study's
+  // runs (`twinmix study`, which ends when its study has settled and would otherwise leave
+  // another study's run half done).
+  std::string only_study_id;
 };
 
 struct SchedulerEvent {

@@ -204,7 +204,10 @@ class Store : public StoreReader {
   CancelOutcome cancel_study(const std::string& study_id);
 
   // --- the life of a run (called by the Scheduler)
-  std::optional<ClaimedRun> claim_next(const std::string& backend);
+  // The queued run first in line; with a study id, the first of that study's runs (the others
+  // wait for an orchestrator that serves them).
+  std::optional<ClaimedRun> claim_next(const std::string& backend,
+                                       const std::string& only_study_id = "");
   void set_job(const std::string& run_id, int attempt, const std::string& job);
   // False when the run is no longer running that attempt (cancelled meanwhile): stop it.
   bool record_progress(const std::string& run_id, int attempt, const ProgressUpdate& progress);

@@ -148,14 +148,17 @@ CancelOutcome Store::cancel_study(const std::string& study_id) {
   return out;
 }
 
-std::optional<ClaimedRun> Store::claim_next(const std::string& backend) {
+std::optional<ClaimedRun> Store::claim_next(const std::string& backend,
+                                            const std::string& only_study_id) {
   std::lock_guard lock(mutex_);
   Transaction tx(*db_);
   ClaimedRun claim;
   {
     auto s = db_->prepare(
-        "SELECT run_id, attempt, scene_json FROM runs WHERE status = 'queued' "
+        "SELECT run_id, attempt, scene_json FROM runs WHERE status = 'queued' AND (?1 = '' OR "
+        "run_id IN (SELECT run_id FROM study_runs WHERE study_id = ?1)) "
         "ORDER BY queue_seq LIMIT 1");
+    s.bind(1, only_study_id);
     if (!s.step()) return std::nullopt;
     claim.run_id = s.text(0);
     claim.attempt = int(s.integer(1)) + 1;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <set>
 
 #include "orchestrator/store/schema.h"
 #include "orchestrator/study/study.h"
@@ -154,6 +155,30 @@ TEST(Store, CancelLeavesRunsThatAnotherLiveStudyNeeds) {
   EXPECT_EQ(store.study_status(b.study_id)->counts.cancelled, 6u);
   EXPECT_DOUBLE_EQ(store.study_status(b.study_id)->progress, 0.0);
   EXPECT_EQ(store.submit(a, 3).requeued, 6u);  // submitting again revives it
+}
+
+// `twinmix study` claims only its own study's runs: another study queued in the same database
+// earlier waits, and its runs are still there for their own orchestrator.
+TEST(Store, ClaimingForOneStudyLeavesAnotherStudysQueuedRuns) {
+  TempDir dir;
+  Store store(dir / "s.db");
+  const ExpandedStudy first = grid("first");
+  json other_spec = channel_grid_study("other");
+  other_spec["base"]["fluid"]["viscosity_pa_s"] = 4e-3;  // other runs: another base
+  other_spec["axes"].erase("fluid.viscosity_pa_s");
+  const ExpandedStudy other = expand_study(other_spec, "");
+  ASSERT_TRUE(other.ok()) << format_study_errors(other.errors);
+  store.submit(first, 3);  // queued first: first in line for a claim of any study
+  store.submit(other, 3);
+  std::set<std::string> claimed;
+  while (auto claim = store.claim_next("test", other.study_id)) claimed.insert(claim->run_id);
+  std::set<std::string> others;
+  for (const auto& p : other.points) others.insert(p.run_id);
+  EXPECT_EQ(claimed, others);
+  EXPECT_EQ(std::size_t(store.study_status(first.study_id)->counts.queued), first.points.size());
+  const auto any = store.claim_next("test");  // no study named: the first study's runs
+  ASSERT_TRUE(any.has_value());
+  EXPECT_EQ(others.count(any->run_id), 0u);
 }
 
 TEST(Store, CurvesAreStoredBitForBit) {
