@@ -6,30 +6,16 @@ or the flow?") from a results database holding fig15's reduced tier and its latt
 
 For each run with a result.json in <db>.runs/: the fill, the start (settled when
 resolution.settle_s > 0 and the fill is partial), status, counts, the largest density deviation,
-<M>(0) and the fitted rate k of both volumes (docs/trends.md, "Rules": the least-squares slope
-through the origin of -ln((1 - M) / (1 - M0)) against t, up to the first sample above 0.95), the
+<M>(0) and the fitted rate k of both volumes (docs/trends.md, "Rules"; clearance_table.py's), the
 gains at the end and from 2 s on, and the bore changes per second (analysis.clearances), also
 per fluid particle over the full fill's.
 """
 import json
-import math
 import os
 import sqlite3
 import sys
 
-RATE_CEILING = 0.95
-
-
-def fitted_rate(t, m):
-    num = den = 0.0
-    for ti, mi in zip(t[1:], m[1:]):
-        if mi is None:
-            continue
-        if mi > RATE_CEILING:
-            break
-        y = -math.log((1 - mi) / (1 - m[0]))
-        num, den = num + ti * y, den + ti * ti
-    return num / den if den else float("nan")
+from clearance_table import fitted_rate  # the checker's k, over [(t, <M>)]
 
 
 def gain_from(t, m, t0):
@@ -56,7 +42,8 @@ def main(db_path):
             status=r["status"], fluid=r["particles"]["fluid"], steps=r["steps"], wall=r["wall_seconds"],
             dens=r["error_indicators"]["max_density_deviation"],
             inside=r["error_indicators"]["max_particles_inside_solid"], m0=v1[0],
-            k1=fitted_rate(t, v1), k2=fitted_rate(t, v2), g1=v1[-1] - v1[0], g2=v2[-1] - v2[0],
+            k1=fitted_rate([p for p in zip(t, v1) if p[1] is not None]),
+            k2=fitted_rate([p for p in zip(t, v2) if p[1] is not None]), g1=v1[-1] - v1[0], g2=v2[-1] - v2[0],
             g1_2=gain_from(t, v1, 2.0), g2_2=gain_from(t, v2, 2.0), left=left, right=right,
             per_particle=(left + right) / r["particles"]["fluid"])
     full = rows.get((1.0, "none"))
