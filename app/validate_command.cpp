@@ -46,8 +46,8 @@ int validate_command(const Args& args) {
           : std::vector<scene::WallModel>(std::begin(scene::kWallModels), std::end(scene::kWallModels));
 
   if (!json) {
-    std::printf("%-15s %-9s %9s %9s %7s %9s %9s %10s %10s\n", "case", "wall", "dp_mm", "particles",
-                "steps", "wall_s", "cpu_s", "L2", "Linf");
+    std::printf("%-15s %-9s %9s %9s %7s %9s %9s %10s %10s %7s\n", "case", "wall", "dp_mm", "particles",
+                "steps", "wall_s", "cpu_s", "L2", "Linf", "inside");
   }
   for (const auto& model : models) {
     for (double dp : ladder) {
@@ -55,9 +55,15 @@ int validate_command(const Args& args) {
       if (json) {
         std::cout << r.to_json().dump() << std::endl;
       } else {
-        std::printf("%-15s %-9s %9.5f %9zu %7zu %9.2f %9.2f %9.3f%% %9.3f%%\n", scene::word(r.flow).c_str(),
+        std::printf("%-15s %-9s %9.5f %9zu %7zu %9.2f %9.2f %9.3f%% %9.3f%% %7zu\n", scene::word(r.flow).c_str(),
                     scene::word(r.wall_model).c_str(), r.dp_mm, r.fluid_particles + r.wall_particles, r.steps,
-                    r.wall_seconds, r.cpu_seconds, 100 * r.l2_error, 100 * r.linf_error);
+                    r.wall_seconds, r.cpu_seconds, 100 * r.l2_error, 100 * r.linf_error, r.most_inside_walls);
+        if (r.beyond_bound_at_s) {
+          std::printf("  unstable by `twinmix run`'s bound from t = %.3f s: fluid up to %.2f dp inside a wall; the errors are of a run that would have stopped\n",
+                      *r.beyond_bound_at_s, r.deepest_inside_dp);
+        } else if (r.most_inside_walls > 0) {
+          std::printf("  fluid inside a wall: up to %.2f dp deep, within `twinmix run`'s bound\n", r.deepest_inside_dp);
+        }
         std::fflush(stdout);
       }
     }

@@ -63,6 +63,17 @@ Eigen::Vector3d exact_velocity(Case flow, const Eigen::Vector3d& x, double t) {
   return v;
 }
 
+// How far a point lies behind the nearer wall surface of the case's flow, m (> 0: inside a wall):
+// the channel's planes y = 0 and y = H, the annuli's cylinders r = R1 and r = R2.
+double depth_behind_walls_m(const scene::GeometryParams& g, double x, double y) {
+  if (g.element == scene::Element::Channel) return std::max(-y, y - g.channel_height_mm * 1e-3);
+  const double r = std::hypot(x, y);
+  return std::max(g.inner_radius_mm * 1e-3 - r, r - g.outer_radius_mm * 1e-3);
+}
+
+// Checked every this many steps, as `twinmix run` checks its stability bounds.
+constexpr std::size_t kWallCheckEverySteps = 50;
+
 }  // namespace
 
 json CaseResult::to_json() const {
@@ -79,6 +90,9 @@ json CaseResult::to_json() const {
           {"l2_error", l2_error},
           {"linf_error", linf_error},
           {"max_density_deviation", max_density_deviation},
+          {"most_inside_walls", most_inside_walls},
+          {"deepest_inside_dp", deepest_inside_dp},
+          {"beyond_penetration_bound_at_s", beyond_bound_at_s ? json(*beyond_bound_at_s) : json(nullptr)},
           {"with", with},
           {"profile", [this] {
              json rows = json::array();
@@ -141,7 +155,27 @@ CaseResult run_case(Case flow, double dp_mm, scene::WallModel wall_model, const 
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
   sph::Simulation sim(sc, std::move(setup));
-  while (sim.time() < sc.time.end_s) sim.step(sc.time.end_s);
+  CaseResult r;
+  // The fluid behind a wall surface (the analytic one), every kWallCheckEverySteps steps and at
+  // the end: what `twinmix run`'s bound max_wall_penetration_dp would stop a run for.
+  auto check_walls = [&] {
+    const sph::Particles& ps = sim.particles();
+    std::size_t inside = 0;
+    double deepest_m = 0;
+    for (std::size_t i = 0; i < ps.n_fluid; ++i) {
+      const double d = depth_behind_walls_m(sc.geometry, ps.x[i], ps.y[i]);
+      if (d > 0) ++inside, deepest_m = std::max(deepest_m, d);
+    }
+    const double deepest_dp = deepest_m / (sc.resolution.dp_mm * 1e-3);
+    r.most_inside_walls = std::max(r.most_inside_walls, inside);
+    r.deepest_inside_dp = std::max(r.deepest_inside_dp, deepest_dp);
+    if (!r.beyond_bound_at_s && deepest_dp > sc.stability.max_wall_penetration_dp) r.beyond_bound_at_s = sim.time();
+  };
+  while (sim.time() < sc.time.end_s) {
+    sim.step(sc.time.end_s);
+    if (sim.steps() % kWallCheckEverySteps == 0) check_walls();
+  }
+  check_walls();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -150,7 +184,6 @@ CaseResult run_case(Case flow, double dp_mm, scene::WallModel wall_model, const 
   const double lo_m = channel ? 0 : sc.geometry.inner_radius_mm * 1e-3;
   const double hi_m = channel ? sc.geometry.channel_height_mm * 1e-3 : sc.geometry.outer_radius_mm * 1e-3;
   constexpr int kBins = 10;
-  CaseResult r;
   r.profile.resize(kBins);
   for (int b = 0; b < kBins; ++b) r.profile[b].at_mm = (lo_m + (b + 0.5) * (hi_m - lo_m) / kBins) * 1e3;
   double err2 = 0, ref2 = 0, err_max = 0, ref_max = 0, rho_dev = 0;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,13 @@ struct CaseResult {
   double l2_error = 0;    // sqrt(sum |v - v_exact|^2 / sum |v_exact|^2) over fluid particles
   double linf_error = 0;  // max |v - v_exact| / max |v_exact|
   double max_density_deviation = 0;  // max |rho / rho0 - 1| at the end
+  // Fluid behind a wall surface, checked every 50 steps and at the end: the most particles at one
+  // check, the deepest (in dp), and the first time one was deeper than the scene's
+  // stability.max_wall_penetration_dp, where `twinmix run` would have stopped the run as unstable
+  // (the case runs on to its end time, so that its error can still be compared; its report says so).
+  std::size_t most_inside_walls = 0;
+  double deepest_inside_dp = 0;
+  std::optional<double> beyond_bound_at_s;
   int threads = 1;
   nlohmann::json with = nlohmann::json::object();  // the merge patch the case ran with
   // The profile across the flow (y for the channel, r for the annuli), in 10 bins between the

@@ -26,6 +26,9 @@ TEST_P(Validation, CoarsestLevelMeetsThreshold) {
   EXPECT_LT(r.l2_error, c.l2_limit) << twinmix::scene::word(c.flow) << " at dp = " << dp << " mm";
   // c = 10 V promises density deviations below 1 %.
   EXPECT_LT(r.max_density_deviation, 0.01);
+  // No fluid behind a wall surface at any check: the error is that of a run that holds its walls.
+  EXPECT_EQ(r.most_inside_walls, 0u);
+  EXPECT_FALSE(r.beyond_bound_at_s.has_value());
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Validation,
