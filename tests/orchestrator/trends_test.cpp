@@ -191,6 +191,18 @@ TEST(Trends, GapClaimsOrderRelativeChangesWithSlack) {
     EXPECT_EQ(verdict(report, "gap_effect_larger_for_screws"), Verdict::Inconclusive)
         << row(report, "gap_effect_larger_for_screws");
   }
+  {
+    Store store(dir / "falling.db");  // every rate falls with the gap (by a quarter), both elements
+    gap_sweeps(store, -0.25, -0.25, -0.25, 0.02);
+    const json report = evaluate_trends(store, "smoke");
+    expect_verdicts(report, {"gap_increases_screw_mixing", "gap_increases_kneading_cross"},
+                    Verdict::Fails);
+  }
+  {
+    Store store(dir / "axial_falls.db");  // the screws' cross-channel rate grows, its axial falls
+    gap_sweeps(store, 0.6, -0.25, 0.3, 0.02);
+    EXPECT_EQ(verdict(evaluate_trends(store, "smoke"), "gap_increases_screw_mixing"), Verdict::Fails);
+  }
   Store store(dir / "opposite.db");  // kneading gains more, axially more than across
   gap_sweeps(store, 0.1, 0.3, 0.4, 0.6);
   const json report = evaluate_trends(store, "smoke");
