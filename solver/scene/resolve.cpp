@@ -192,6 +192,10 @@ Resolution resolve(const json& user) {
     out.errors.push_back({"wall.background_pressure_over_b",
                           "acts in the pairs of the Adami walls' dummies: needs wall.model \"adami\""});
   }
+  if (out.scene.wall.background_pressure_faded && !(out.scene.wall.background_pressure_over_b > 0)) {
+    out.errors.push_back({"wall.background_pressure_faded",
+                          "fades the wall background pressure: needs wall.background_pressure_over_b > 0"});
+  }
   check_snapshot_times(out.scene, out.errors);
   return out;
 }

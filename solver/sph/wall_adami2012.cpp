@@ -1,5 +1,6 @@
 #include <Eigen/Dense>
 
+#include "solver/sph/wall_depth.h"
 #include "solver/sph/walls.h"
 
 namespace twinmix::sph {
@@ -41,13 +42,23 @@ void WallsAdami2012::prepare(Particles& ps, const NeighbourList& list, const Con
   }
 }
 
-void WallsAdami2012::momentum(const Particles&, std::size_t a, IndexSpan walls,
-                              const PairFields& f, const RecordSource& src, const MinimumImage&,
+void WallsAdami2012::momentum(const Particles& ps, std::size_t a, IndexSpan walls,
+                              const PairFields& f, const RecordSource& src, const MinimumImage& mi,
                               const MomentumPairConstants& pc, const Constants& k, PairBatch& batch,
                               double acc[3]) {
+  double chi_pa = k.wall_background.chi_pa;  // eq. (W1) where on
+  if (chi_pa > 0 && k.wall_background.faded) {  // eq. (W2): its share at a's depth
+    const WallDepth behind = depth_behind_walls(ps, k.dp_m, [&](auto&& visit) {
+      for (std::uint32_t j : walls) {
+        const double dx = mi(0, ps.x[a] - ps.x[j]), dy = mi(1, ps.y[a] - ps.y[j]),
+                     dz = mi(2, ps.z[a] - ps.z[j]);
+        visit(std::size_t(j), dx, dy, dz, dx * dx + dy * dy + dz * dz);
+      }
+    });
+    chi_pa *= WallBackgroundPressure::fade(behind.depth_m, k.dp_m);
+  }
   // The walls' records hold their ghost velocity.
-  momentum_pairs_from(src, f.records[a], walls.begin(), walls.size(), pc, batch, acc,
-                      float(k.wall_background.chi_pa));  // eq. (W1) where on
+  momentum_pairs_from(src, f.records[a], walls.begin(), walls.size(), pc, batch, acc, float(chi_pa));
 }
 
 }  // namespace twinmix::sph

@@ -14,6 +14,7 @@ namespace twinmix::sph {
 
 struct WallBackgroundPressure {
   double chi_pa = 0;  // 0 = off
+  bool faded = false;  // eq. (W2): chi per fluid particle times fade(its depth behind the walls)
 
   bool on() const { return chi_pa > 0; }
   // The default fraction of B = rho0 c^2 / gamma: the tension of the fluid at the paper's 1 %
@@ -25,6 +26,15 @@ struct WallBackgroundPressure {
   template <class T>
   static T coefficient(T chi, T inv_rho_a, T inv_rho_w) {
     return -chi * (inv_rho_a * inv_rho_a + inv_rho_w * inv_rho_w);
+  }
+
+  // eq. (W2), not in the paper: the share of chi that fluid particle a feels, from its depth d
+  // behind the nearest wall surface (sph/wall_depth.h): clamp(1 + 2 d / dp, 0, 1), none at the
+  // start lattice's distance dp/2 in front of the surface and beyond, all of it on the surface
+  // and behind, so that fluid at rest beside a wall is not compressed by the term.
+  static double fade(double depth_m, double dp_m) {
+    const double share = 1 + 2 * depth_m / dp_m;
+    return share < 0 ? 0 : (share > 1 ? 1 : share);
   }
 };
 

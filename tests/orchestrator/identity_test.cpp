@@ -74,7 +74,8 @@ TEST(RunId, ChangesWithAnyValueAndWithTheModelVersion) {
 // wall.background_pressure_over_b (2026-12-22, default 0: the same results, the goldens' fields
 // unchanged) changed every run id here, the twinmix-sph-3 ones too, and no study id; so did
 // resolution.settle_s (session 6, default 1 s: it changes the partial fills' results, and their
-// run ids with them).
+// run ids with them), and wall.background_pressure_faded (session 14, default false: the same
+// results).
 TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
   struct Known {
     const char* file;
@@ -91,13 +92,13 @@ TEST(RunId, IdsOfShippedStudiesAreUnchangedByRefactoring) {
       // tier took the full fills' settings (the wall background pressure, V = 3 omega R_t); the
       // study id again in session 8 (the paper_window tier took the fine tiers' two settings)
       // and in session 12 (the tier paper_wall added).
-      {"studies/fig09.json", "smoke", "f2869a2afff76c90", {"fbe4648992307a12", "07daa379526beba6"},
-       {"527b7d52c3b982d3", "41912dc7cf950571"}},
+      {"studies/fig09.json", "smoke", "f2869a2afff76c90", {"ae5a0b4aec5b982d", "cd818adc8b233e96"},
+       {"2dec9c43facbf702", "d76dbcaa4b798f77"}},
       // fig15's id changed in session 6 (a list design, the full point with its own settings).
-      {"studies/fig15.json", "", "b1d926ba8a7abbb9", {"23d4d0693f6da0b1", "9617469d32756a87"},
-       {"60aee1a24207d179", "4628a572be157c0d"}},
-      {"studies/demo.json", "", "2566c9eb5dd87dfa", {"e4e7fafad639ec86", "a6128a1f2bc2f542"},
-       {"dcfdf0679f5c0f41", "aa5d1ba13d478296"}}};
+      {"studies/fig15.json", "", "b1d926ba8a7abbb9", {"96d6182265ec81c8", "9200b9e2b7fe6426"},
+       {"94c7c171b93052ed", "46945692864fe081"}},
+      {"studies/demo.json", "", "2566c9eb5dd87dfa", {"0ec2c9b9e78e2532", "3ea1b2337c02a713"},
+       {"4c53f1cd5bc15eb8", "fc76f12b924b0c35"}}};
   ASSERT_STREQ(TWINMIX_MODEL_VERSION, "twinmix-sph-6") << "a new model version pins new ids here";
   for (const Known& k : known) {
     std::ifstream in(std::string(TWINMIX_SOURCE_DIR) + "/" + k.file);

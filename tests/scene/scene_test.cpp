@@ -64,6 +64,11 @@ TEST(Scene, TheWallBackgroundPressureNeedsTheAdamiWalls) {
   ASSERT_EQ(single.errors.size(), 1u) << format_errors(single.errors);
   EXPECT_EQ(single.errors[0].path, "wall.background_pressure_over_b");
   EXPECT_TRUE(resolve({{"wall", {{"model", "adami"}, {"background_pressure_over_b", 0.07}}}}).ok());
+  // eq. (W2) fades the term: without the term it is refused, naming its field
+  const Resolution unfaded = resolve({{"wall", {{"background_pressure_faded", true}}}});
+  ASSERT_EQ(unfaded.errors.size(), 1u);
+  EXPECT_EQ(unfaded.errors[0].path, "wall.background_pressure_faded");
+  EXPECT_TRUE(resolve({{"wall", {{"background_pressure_over_b", 0.07}, {"background_pressure_faded", true}}}}).ok());
   EXPECT_TRUE(resolve({{"wall", {{"model", "monaghan"}}}}).ok());
 }
 

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "solver/scene/scene.h"
 #include "solver/sph/constants.h"
 #include "solver/sph/stages.h"
+#include "solver/sph/wall_depth.h"
 #include "solver/sph/walls.h"
 
 using namespace twinmix;
@@ -19,9 +21,10 @@ namespace {
 constexpr double kDp = 1e-3, kRho0 = 1000;
 constexpr int kNx = 8, kNy = 6, kNz = 8;
 
-scene::Scene scene_with(const std::string& wall_model, double background_over_b = 0) {
+scene::Scene scene_with(const std::string& wall_model, double background_over_b = 0, bool faded = false) {
   nlohmann::json wall = {{"model", wall_model}};
   if (background_over_b > 0) wall["background_pressure_over_b"] = background_over_b;
+  if (faded) wall["background_pressure_faded"] = true;
   const nlohmann::json user = {{"geometry", {{"element", "channel"}}},
                                {"wall", wall},
                                {"fluid", {{"viscosity_pa_s", 0.05}}},
@@ -39,6 +42,7 @@ struct Case {
   bool gravity = true;
   bool unequal_masses = false;
   double wall_background_over_b = 0;  // eq. (W1) in the Adami walls' pairs where > 0
+  bool wall_background_faded = false;  // eq. (W2)
 };
 
 // Fluid on a jittered lattice above three layers of wall particles (y < 0), periodic in z (and x
@@ -93,7 +97,8 @@ struct Prepared {
 // The state the step's passes see: walls placed at t, pressure from density.
 Prepared prepared(const std::string& wall_model, const Case& c = {}) {
   sph::Setup s = fluid_beside_a_rotating_wall(c);
-  sph::Constants k = sph::derive_constants(scene_with(wall_model, c.wall_background_over_b), s);
+  sph::Constants k = sph::derive_constants(
+      scene_with(wall_model, c.wall_background_over_b, c.wall_background_faded), s);
   EXPECT_EQ(k.wall_background.on(), c.wall_background_over_b > 0);
   EXPECT_GT(k.density_diffusion.delta, 0);  // the default: (D1) is part of the rates checked
   EXPECT_EQ(k.hydrostatic_density_gradient_kg_m4.norm() > 0, c.gravity);
@@ -146,8 +151,22 @@ void expect_rates_match_brute_force(const std::string& wall_model, const Case& c
     EXPECT_GT(wall_checked, std::size_t(kNx * kNz));
   }
 
+  std::size_t partly_faded = 0;
   for (std::size_t a = 0; a < ps.n_fluid; ++a) {
     double d = 0, d_scale = 0;
+    // eq. (W2): a's share of chi from its depth behind the walls, over every wall particle
+    double chi_a = k.wall_background.chi_pa;
+    if (k.wall_background.faded) {
+      const sph::WallDepth behind = sph::depth_behind_walls(ps, k.dp_m, [&](auto&& visit) {
+        for (std::size_t j = ps.n_fluid; j < ps.size(); ++j) {
+          const Vec3 r = separation(ps, p.setup.domain, a, j);
+          visit(j, r.x(), r.y(), r.z(), r.squaredNorm());
+        }
+      });
+      const double share = sph::WallBackgroundPressure::fade(behind.depth_m, k.dp_m);
+      partly_faded += share > 0 && share < 1;
+      chi_a *= share;
+    }
     Vec3 acc = k.body_force_m_s2, acc_scale = Vec3::Zero();
     for (std::size_t b = 0; b < ps.size(); ++b) {
       if (b == a) continue;
@@ -175,7 +194,7 @@ void expect_rates_match_brute_force(const std::string& wall_model, const Case& c
         term = sph::pressure_acceleration(m_b, ps.p[a], ps.rho[a], ps.p[b], ps.rho[b], r, F) +
                k.viscosity.acceleration(m_b, mu, ps.rho[a], mu, ps.rho[b], u_ab, r, r.squaredNorm(), F);
         if (wall) {  // eq. (W1)
-          term += m_b * F * sph::WallBackgroundPressure::coefficient(k.wall_background.chi_pa, 1 / ps.rho[a], 1 / ps.rho[b]) * r;
+          term += m_b * F * sph::WallBackgroundPressure::coefficient(chi_a, 1 / ps.rho[a], 1 / ps.rho[b]) * r;
         }
       } else {
         term = k.viscosity.acceleration(ps.mass[b], mu, ps.rho[a], mu, k.rho0_kg_m3, v_ab, r,
@@ -188,6 +207,9 @@ void expect_rates_match_brute_force(const std::string& wall_model, const Case& c
     EXPECT_NEAR(rates.ax[a], acc.x(), 1e-5 * acc_scale.x() + 1e-12) << "particle " << a;
     EXPECT_NEAR(rates.ay[a], acc.y(), 1e-5 * acc_scale.y() + 1e-12) << "particle " << a;
     EXPECT_NEAR(rates.az[a], acc.z(), 1e-5 * acc_scale.z() + 1e-12) << "particle " << a;
+  }
+  if (c.wall_background_faded) {
+    EXPECT_GT(partly_faded, 0u);  // the fade is exercised: some shares strictly between 0 and 1
   }
 }
 
@@ -220,6 +242,23 @@ TEST(PairLoops, RatesWithTheWallBackgroundPressureMatchABruteForceSum) {
     SCOPED_TRACE(periodic_x ? "periodic in x and z" : "periodic in z");
     expect_rates_match_brute_force("adami", Case{periodic_x, false, false, 0.2});
   }
+}
+
+// Eq. (W2): the same term faded by each fluid particle's depth behind the walls, on the jittered
+// lattice whose first row lies about 0.3-0.7 dp in front of the (turning) surface, so that some of
+// its particles feel part of the term and the rest none.
+TEST(PairLoops, RatesWithTheFadedWallBackgroundPressureMatchABruteForceSum) {
+  expect_rates_match_brute_force("adami", Case{false, false, false, 0.2, true});
+}
+
+TEST(WallBackgroundPressure, FadesFromNoneAtTheLatticeDistanceToAllOnTheSurface) {
+  const double dp = 2e-3;
+  EXPECT_EQ(sph::WallBackgroundPressure::fade(-std::numeric_limits<double>::infinity(), dp), 0.0);
+  EXPECT_EQ(sph::WallBackgroundPressure::fade(-dp, dp), 0.0);
+  EXPECT_EQ(sph::WallBackgroundPressure::fade(-0.5 * dp, dp), 0.0);
+  EXPECT_DOUBLE_EQ(sph::WallBackgroundPressure::fade(-0.25 * dp, dp), 0.5);
+  EXPECT_EQ(sph::WallBackgroundPressure::fade(0.0, dp), 1.0);
+  EXPECT_EQ(sph::WallBackgroundPressure::fade(dp, dp), 1.0);
 }
 
 // The list holds every pair within the radius, each once, and (for the periodic image) the
