@@ -48,14 +48,7 @@ void WallsAdami2012::momentum(const Particles& ps, std::size_t a, IndexSpan wall
                               double acc[3]) {
   double chi_pa = k.wall_background.chi_pa;  // eq. (W1) where on
   if (chi_pa > 0 && k.wall_background.faded) {  // eq. (W2): its share at a's depth
-    const WallDepth behind = depth_behind_walls(ps, k.dp_m, [&](auto&& visit) {
-      for (std::uint32_t j : walls) {
-        const double dx = mi(0, ps.x[a] - ps.x[j]), dy = mi(1, ps.y[a] - ps.y[j]),
-                     dz = mi(2, ps.z[a] - ps.z[j]);
-        visit(std::size_t(j), dx, dy, dz, dx * dx + dy * dy + dz * dz);
-      }
-    });
-    chi_pa *= WallBackgroundPressure::fade(behind.depth_m, k.dp_m);
+    chi_pa *= WallBackgroundPressure::fade(depth_behind_listed_walls(ps, k.dp_m, a, walls, mi).depth_m, k.dp_m);
   }
   // The walls' records hold their ghost velocity.
   momentum_pairs_from(src, f.records[a], walls.begin(), walls.size(), pc, batch, acc, float(chi_pa));

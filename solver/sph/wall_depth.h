@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
+#include "solver/sph/domain.h"
 #include "solver/sph/particles.h"
 
 namespace twinmix::sph {
@@ -70,6 +72,20 @@ WallDepth depth_behind_walls(const Particles& ps, double dp_m, ForEachWall&& for
     if (behind_w_m < -convex_below_m) shallowest = {d, v};
   });
   return shallowest;
+}
+
+// The same for fluid particle i from the wall particles listed for it (its neighbour list's
+// walls), as minimum images: what the push-out and eq. (W2) of the Adami walls ask.
+template <class WallIndices>
+WallDepth depth_behind_listed_walls(const Particles& ps, double dp_m, std::size_t i,
+                                    const WallIndices& walls, const MinimumImage& mi) {
+  return depth_behind_walls(ps, dp_m, [&](auto&& visit) {
+    for (std::uint32_t j : walls) {
+      const double dx = mi(0, ps.x[i] - ps.x[j]), dy = mi(1, ps.y[i] - ps.y[j]),
+                   dz = mi(2, ps.z[i] - ps.z[j]);
+      visit(std::size_t(j), dx, dy, dz, dx * dx + dy * dy + dz * dz);
+    }
+  });
 }
 
 }  // namespace twinmix::sph

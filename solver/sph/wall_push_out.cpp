@@ -12,13 +12,7 @@ std::size_t push_fluid_out_of_walls(Particles& ps, const NeighbourList& list,
   const double beyond_m = kPushOutBeyond_dp * dp_m;
 #pragma omp parallel for schedule(static) reduction(+ : moved)
   for (std::size_t i = 0; i < ps.n_fluid; ++i) {
-    const WallDepth behind = depth_behind_walls(ps, dp_m, [&](auto&& f) {
-      for (std::uint32_t j : list.walls_of(i)) {
-        const double dx = mi(0, ps.x[i] - ps.x[j]), dy = mi(1, ps.y[i] - ps.y[j]),
-                     dz = mi(2, ps.z[i] - ps.z[j]);
-        f(std::size_t(j), dx, dy, dz, dx * dx + dy * dy + dz * dz);
-      }
-    });
+    const WallDepth behind = depth_behind_listed_walls(ps, dp_m, i, list.walls_of(i), mi);
     const double depth_m = behind.depth_m;
     const std::size_t w = behind.wall;
     if (!(depth_m > beyond_m)) continue;  // also when no wall particle is in reach (-inf)
