@@ -52,7 +52,8 @@ json evaluate_trends(const StoreReader& store, const std::string& tier) {
     counts[to_string(v)] = 0;
   for (const auto& claim : trends::claims()) {
     trends::Outcome outcome = claim.evaluate(studies);
-    const Basis basis = basis_of(studies, claim.studies);
+    const std::vector<std::string>& read = outcome.read.empty() ? claim.studies : outcome.read;
+    const Basis basis = basis_of(studies, read);
     if (outcome.verdict != Verdict::NotRun && basis.shortest_s && *basis.shortest_s < claim.min_window_s - 1e-9) {
       outcome.verdict = Verdict::Inconclusive;
       outcome.note = "runs of " + trends::fmt(*basis.shortest_s) +
@@ -67,7 +68,7 @@ json evaluate_trends(const StoreReader& store, const std::string& tier) {
     }
     std::string names;
     json ids = json::array();
-    for (const auto& name : claim.studies) {
+    for (const auto& name : read) {
       names += (names.empty() ? "" : ", ") + name;
       ids.push_back(studies.at(name).study_id);
     }

@@ -21,11 +21,14 @@ struct Outcome {
   nlohmann::json measured = nlohmann::json::object();
   std::string summary;  // the measured numbers, as a reader wants them in a table
   std::string note;     // why not run / inconclusive, or what was compared
+  // The studies the verdict read, where a claim reads one of several (the Figure 6 claims: the
+  // combined impeller's planes or the isolated elements'); empty: all of the claim's studies.
+  std::vector<std::string> read;
 };
 
 struct Claim {
   std::string id, claim, figure;
-  std::vector<std::string> studies;  // the studies it reads
+  std::vector<std::string> studies;  // the studies it may read
   std::string paper, tolerance;
   // The shortest run (simulated s) the claim can be read on; below it the verdict is
   // inconclusive whichever way the numbers point (docs/trends.md, "Rules"). 0: none.

@@ -355,6 +355,72 @@ TEST(Trends, NoFluidInTheClearancesNeedsTheClearanceAnalysis) {
             Verdict::Fails);
 }
 
+// Figure 6 is cut through the combined impeller (the paper's section 5). Where fig05's tier cuts
+// a plane through a screw section and one through its kneading block, the six flow claims read
+// those planes and rest on that run's density; a tier whose fig05 has no planes reads fig09's
+// isolated elements, as before.
+TEST(Trends, Figure6ClaimsReadTheCombinedImpellersPlanesWhereItsTierHasThem) {
+  const std::vector<std::string> flow = {"kneading_speed_3x_screw", "kneading_peak_36_mm_s",
+                                         "ftle_screw_vs_kneading",  "screws_convey_plus_z",
+                                         "screw_axial_homogeneous", "kneading_backflow_fast"};
+  const Plane screw{12, 0.15, 4.0, 2.0, 1.0}, kneading{36, 0.7, 0.5, 8.0, -6.0};
+  // fig05's fine_10s tier cuts z = 33.33 mm (its first screw) and 135.43 mm (its block).
+  auto planes = [](const Plane& at_33, const Plane& at_135) {
+    json d = section(at_33);
+    d["sections"].push_back(section(at_135)["sections"][0]);
+    d["sections"][0]["z_mm"] = 33.33;
+    d["sections"][1]["z_mm"] = 135.43;
+    return d;
+  };
+  // fig09 with `paper_like` planes or the two swapped.
+  auto isolated = [&](Store& store, const std::string& tier, bool paper_like) {
+    run_study(store, "fig09", tier, [&](const json& scene) {
+      const bool is_screw = (scene["geometry"]["element"] == "screw") == paper_like;
+      return result(0.2, 0.3, 10, section(is_screw ? screw : kneading));
+    });
+  };
+  TempDir dir;
+  for (const bool paper_like : {true, false}) {
+    Store store(dir / (paper_like ? "a.db" : "b.db"));
+    isolated(store, "fine_10s", !paper_like);  // fig09 says the opposite: it must not be read
+    run_study(store, "fig05", "fine_10s", [&](const json&) {
+      return result(approach(0.05, 0.05), approach(0.05, 0.03), 10,
+                    paper_like ? planes(screw, kneading) : planes(kneading, screw), 2.25, 0.02);
+    });
+    const json report = evaluate_trends(store, "fine_10s");
+    expect_verdicts(report, flow, paper_like ? Verdict::Holds : Verdict::Fails);
+    for (const auto& id : flow) {
+      const json& r = row(report, id);
+      EXPECT_EQ(r["study"], "fig05") << r.dump();
+      EXPECT_DOUBLE_EQ(r["max_density_deviation"].get<double>(), 0.02) << "fig05's run, not fig09's";
+      EXPECT_NE(r["summary"].get<std::string>().find("combined impeller"), std::string::npos);
+    }
+  }
+  {
+    // The tier asks for fig05's planes and its run did not complete: not run, not fig09's.
+    Store store(dir / "c.db");
+    isolated(store, "fine_10s", true);
+    run_study(store, "fig05", "fine_10s", [&](const json&) {
+      RunResult r = result(0.2, 0.3, 3, planes(screw, kneading));
+      r.status = run::result::Status::Unstable;
+      return r;
+    });
+    const json report = evaluate_trends(store, "fine_10s");
+    expect_verdicts(report, flow, Verdict::NotRun);
+    EXPECT_NE(row(report, "kneading_backflow_fast")["note"].get<std::string>().find("fig05"),
+              std::string::npos);
+  }
+  // fig05's smoke tier cuts no plane: fig09's isolated elements are read.
+  Store store(dir / "d.db");
+  isolated(store, "smoke", true);
+  run_study(store, "fig05", "smoke", [&](const json&) {
+    return result(0.2, 0.3, 10, planes(kneading, screw));
+  });
+  const json report = evaluate_trends(store, "smoke");
+  expect_verdicts(report, flow, Verdict::Holds);
+  for (const auto& id : flow) EXPECT_EQ(row(report, id)["study"], "fig09");
+}
+
 TEST(Trends, EveryVerdictShowsTheDensityAndSolidsOfItsRuns) {
   TempDir dir;
   {
