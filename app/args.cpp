@@ -6,6 +6,37 @@
 
 namespace twinmix::app {
 
+void refuse_unknown_options(const Args& args, const std::string& command, const OptionSet& known) {
+  auto in = [](const std::vector<std::string>& list, const std::string& a) {
+    return std::find(list.begin(), list.end(), a) != list.end();
+  };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.rfind("--", 0) != 0) continue;
+    if (in(known.with_value, a)) {
+      ++i;  // its value
+      continue;
+    }
+    if (in(known.switches, a)) continue;
+    std::ostringstream list;
+    for (const auto* group : {&known.with_value, &known.switches}) {
+      for (const auto& option : *group) list << " " << option;
+    }
+    throw std::invalid_argument("unknown option " + a + " (" + command + " accepts:" + list.str() +
+                                ")");
+  }
+}
+
+OptionSet with_backend_options(OptionSet own) {
+  for (const char* option : {"--backend", "--workers", "--memory-limit-mb", "--partition", "--account",
+                             "--slurm-poll-s", "--max-run-memory-mb", "--max-run-core-hours",
+                             "--max-study-runs"}) {
+    own.with_value.push_back(option);
+  }
+  own.switches.push_back("--allow-large-study");
+  return own;
+}
+
 bool has_flag(const Args& args, const std::string& flag) {
   return std::find(args.begin(), args.end(), flag) != args.end();
 }

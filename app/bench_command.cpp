@@ -179,6 +179,8 @@ int bench_command(const Args& args) {
                  "[--threads N] [--json]\n";
     return 0;
   }
+  refuse_unknown_options(args, "twinmix bench",
+                         {{"--scene", "--dp", "--steps", "--repeats", "--threads"}, {"--json"}});
   const BenchOptions o = parse_options(args);
   const bool as_json = has_flag(args, "--json");
   if (!as_json) {

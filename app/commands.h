@@ -26,6 +26,18 @@ int serve_command(const Args& args);     // serve_command.cpp
 int bench_command(const Args& args);     // bench_command.cpp
 
 // Small argument helpers shared by the commands.
+
+// The options a command accepts: those followed by a value, and switches.
+struct OptionSet {
+  std::vector<std::string> with_value, switches;
+};
+// Refuses an argument that starts with "--" and is not in `known`, naming it and the options
+// `command` accepts, so that a misspelt option is not silently ignored; the argument after an
+// option that takes a value is that value and is not checked.
+void refuse_unknown_options(const Args& args, const std::string& command, const OptionSet& known);
+// `own` and the options of make_backend and admission_flags, for study and serve.
+OptionSet with_backend_options(OptionSet own);
+
 bool has_flag(const Args& args, const std::string& flag);
 // The value after `flag`, or `fallback` when the flag is absent. Throws if the value is missing.
 std::string flag_value(const Args& args, const std::string& flag, const std::string& fallback);

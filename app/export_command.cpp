@@ -9,6 +9,7 @@ namespace twinmix::app {
 
 int export_command(const Args& args) {
   namespace orc = twinmix::orchestrator;
+  refuse_unknown_options(args, "twinmix export", {{"--db", "--study", "--format"}, {}});
   const std::string db = flag_value(args, "--db", "");
   const std::string study_id = flag_value(args, "--study", "");
   const std::optional<orc::ExportFormat> format =

@@ -87,6 +87,8 @@ int geometry_command(const Args& args) {
     std::cerr << kUsage;
     return 2;
   }
+  refuse_unknown_options(args, "twinmix geometry",
+                         {{"--svg", "--export", "--z-mm", "--angle-deg"}, {"--json"}});
   const scene::Resolution r = scene::resolve_text(read_file(args[0]));
   if (!r.ok()) {
     std::cerr << scene::format_errors(r.errors);

@@ -41,6 +41,9 @@ int run_command(const Args& args) {
                  "                   [--packing-cache DIR (packed starts shared between runs)]\n";
     return 2;
   }
+  refuse_unknown_options(
+      args, "twinmix run",
+      {{"--out", "--threads", "--progress", "--checkpoint-every-s", "--packing-cache"}, {}});
   const std::string out_dir = flag_value(args, "--out", "");
   if (out_dir.empty()) throw std::invalid_argument("--out DIR is required");
   const int threads = threads_flag(args);

@@ -10,6 +10,7 @@
 namespace twinmix::app {
 
 int scene_command(const Args& args) {
+  refuse_unknown_options(args, "twinmix scene", {{"--check"}, {"--doc"}});
   if (has_flag(args, "--doc")) {
     std::cout << scene::parameters_markdown();
     return 0;

@@ -62,6 +62,14 @@ int serve_command(const Args& args) {
     std::cerr << kUsage;
     return 0;
   }
+  refuse_unknown_options(
+      args, "twinmix serve",
+      with_backend_options({{"--db", "--host", "--port", "--token", "--web", "--cors-origin",
+                             "--max-body-bytes", "--http-threads", "--keep-alive-requests",
+                             "--max-event-streams", "--max-connections-per-client",
+                             "--max-attempts", "--runs-dir", "--checkpoint-every-s",
+                             "--threads-per-run"},
+                            {}}));
   const std::string db = flag_value(args, "--db", "");
   if (db.empty()) {
     std::cerr << kUsage;

@@ -203,6 +203,7 @@ int explain(const Args& args) {
     std::cerr << kUsage;
     return kExitUsage;
   }
+  refuse_unknown_options(args, "twinmix study explain", {{"--db"}, {}});
   const std::string db = flag_value(args, "--db", "");
   if (db.empty()) throw std::invalid_argument("--db FILE is required");
   std::string prefix = args[1];
@@ -258,6 +259,7 @@ int cancel(const Args& args) {
     std::cerr << kUsage;
     return kExitUsage;
   }
+  refuse_unknown_options(args, "twinmix study cancel", {{"--db"}, {}});
   const std::string db = flag_value(args, "--db", "");
   if (db.empty()) throw std::invalid_argument("--db FILE is required");
   if (!std::filesystem::exists(db)) throw std::runtime_error("no database " + db);
@@ -287,6 +289,11 @@ int study_command(const Args& args) {
     std::cerr << kUsage;
     return kExitUsage;
   }
+  refuse_unknown_options(args, "twinmix study",
+                         with_backend_options({{"--db", "--tier", "--threads-per-run",
+                                                "--max-attempts", "--runs-dir",
+                                                "--checkpoint-every-s"},
+                                               {"--dry-run"}}));
   const std::string db = flag_value(args, "--db", "");
   const bool dry = has_flag(args, "--dry-run");
   if (db.empty() && !dry) throw std::invalid_argument("--db FILE is required");

@@ -83,6 +83,7 @@ void print_table(const nlohmann::json& report, const nlohmann::json& convergence
 
 int trends_command(const Args& args) {
   namespace orc = twinmix::orchestrator;
+  refuse_unknown_options(args, "twinmix trends", {{"--db", "--tier"}, {"--json"}});
   const std::string db = flag_value(args, "--db", "");
   const std::string tier = flag_value(args, "--tier", "smoke");
   if (db.empty()) {

@@ -25,6 +25,7 @@ int validate_command(const Args& args) {
                  "[--wall adami|monaghan|both] [--json] [--threads N] [--with JSON]\n";
     return 2;
   }
+  refuse_unknown_options(args, "twinmix validate", {{"--dp", "--wall", "--threads", "--with"}, {"--json"}});
   const bool json = has_flag(args, "--json");
   // --wall: a wall model's word (scene::WallModel), or both of them.
   const std::string wall = flag_value(args, "--wall", scene::word(scene::WallModel::Adami2012));

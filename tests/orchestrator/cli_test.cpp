@@ -62,6 +62,44 @@ TEST(Cli, VersionUnknownWordsAndStrictThreads) {
   }
 }
 
+// A misspelt or foreign option is refused, named, before anything runs: `twinmix run` once
+// ran a whole scene with `--dry-run`, an option only `study` has. A value that looks like an
+// option (a negative number after --z-mm) is a value, not an option.
+TEST(Cli, UnknownOptionsAreRefusedBeforeAnythingRuns) {
+  TempDir dir;
+  write_text(dir / "scene.json", R"({"geometry": {"element": "channel"}})");
+  write_text(dir / "study.json", kneading_study().dump());
+  const std::vector<std::vector<std::string>> typos = {
+      {"run", dir / "scene.json", "--out", dir / "out", "--dry-run"},
+      {"study", dir / "study.json", "--db", dir / "s.db", "--thread-per-run", "2"},
+      {"study", "explain", "abcdef", "--db", dir / "s.db", "--json"},
+      {"trends", "--db", dir / "s.db", "--teir", "fine"},
+      {"export", "--db", dir / "s.db", "--study", "x", "--format", "csv", "--out", "x.csv"},
+      {"serve", "--db", dir / "s.db", "--bind", "0.0.0.0"},
+      {"validate", "poiseuille", "--dp-mm", "1"},
+      {"geometry", dir / "scene.json", "--svgfile", "x.svg"},
+      {"scene", "--check", dir / "scene.json", "--strict"},
+      {"bench", "--step", "5"},
+  };
+  for (const auto& typo : typos) {
+    std::vector<std::string> argv = {kTwinmix};
+    argv.insert(argv.end(), typo.begin(), typo.end());
+    const auto r = run_program(dir, argv);
+    EXPECT_EQ(r.exit_code, 1) << typo[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("unknown option"), std::string::npos) << typo[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("accepts:"), std::string::npos) << "lists what it accepts: " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "the run did not start";
+  EXPECT_FALSE(std::filesystem::exists(dir / "s.db")) << "the study stored nothing";
+  // Known options still work, values that start with '-' included.
+  const auto scene = run_program(dir, {kTwinmix, "scene", "--check", dir / "scene.json"});
+  EXPECT_EQ(scene.exit_code, 0) << scene.err;
+  write_text(dir / "screw.json", R"({"geometry": {"element": "screw", "length_mm": 75}, "resolution": {"dp_mm": 3}})");
+  const auto geometry = run_program(
+      dir, {kTwinmix, "geometry", dir / "screw.json", "--svg", dir / "x.svg", "--z-mm", "-5"});
+  EXPECT_EQ(geometry.exit_code, 0) << geometry.err;
+}
+
 TEST(StudyCommand, InvalidStudyIsRefusedWholeAndTheDatabaseIsUnchanged) {
   TempDir dir;
   const std::string db = dir / "s.db";
