@@ -55,6 +55,17 @@ Lookup lookup(const Studies& studies, const std::string& name, const std::string
   return out;
 }
 
+std::vector<SectionSpan> section_spans(const RunData& run) {
+  std::vector<SectionSpan> out;
+  double z = 0;
+  for (const auto& section : scene_value(run.scene, "geometry.sections")) {
+    const double length = section.value("length_mm", 0.0);
+    out.push_back({section.value("element", ""), z, z + length});
+    z += length;
+  }
+  return out;
+}
+
 std::optional<double> rate(const RunData& run, Volume volume) {
   const Curve* c = curve_of(run, volume);
   return c ? fitted_rate(*c) : std::nullopt;

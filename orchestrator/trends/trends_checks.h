@@ -42,6 +42,14 @@ struct Lookup {
 Lookup lookup(const Studies& studies, const std::string& name, const std::string& path,
               const std::vector<nlohmann::json>& values);
 
+// The axial spans of a combined impeller's sections (geometry.sections of the run's scene), in
+// order from z = 0: the element word and [z0, z1) in mm. Empty for a single element.
+struct SectionSpan {
+  std::string element;
+  double z0_mm = 0, z1_mm = 0;
+};
+std::vector<SectionSpan> section_spans(const RunData& run);
+
 std::optional<double> rate(const RunData& run, Volume volume);        // fitted_rate
 std::optional<double> final_gain(const RunData& run, Volume volume);  // M(end) - M(0)
 std::optional<double> gain_at(const RunData& run, Volume volume, double t_s);

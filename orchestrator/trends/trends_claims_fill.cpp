@@ -186,14 +186,9 @@ std::optional<double> kneading_fill(const RunData& run) {
   if (!profile.contains("z_mm") || !profile.contains("fraction") || !profile.contains("t_s")) {
     return std::nullopt;
   }
-  double z0 = 0, z1 = 0, z = 0;
-  for (const auto& section : scene_value(run.scene, "geometry.sections")) {
-    const double length = section.value("length_mm", 0.0);
-    if (section.value("element", "") == scene::word(scene::Element::Kneading)) {
-      z0 = z;
-      z1 = z + length;
-    }
-    z += length;
+  double z0 = 0, z1 = 0;
+  for (const auto& span : section_spans(run)) {
+    if (span.element == scene::word(scene::Element::Kneading)) z0 = span.z0_mm, z1 = span.z1_mm;
   }
   const auto& t = profile["t_s"];
   const auto& rows = profile["fraction"];

@@ -19,16 +19,12 @@ const std::vector<json> kElements = {scene::Element::Screw, scene::Element::Knea
 
 // The element word of the combined impeller's section that holds z (mm, wrapped into the
 // period), or "" if none.
-std::string element_at(const json& parts, double z_mm) {
-  double period = 0;
-  for (const auto& part : parts) period += part.value("length_mm", 0.0);
-  if (period <= 0) return "";
+std::string element_at(const std::vector<SectionSpan>& spans, double z_mm) {
+  if (spans.empty() || spans.back().z1_mm <= 0) return "";
+  const double period = spans.back().z1_mm;
   const double z = z_mm - period * std::floor(z_mm / period);
-  double start = 0;
-  for (const auto& part : parts) {
-    const double length = part.value("length_mm", 0.0);
-    if (z >= start && z < start + length) return part.value("element", "");
-    start += length;
+  for (const auto& span : spans) {
+    if (z >= span.z0_mm && z < span.z1_mm) return span.element;
   }
   return "";
 }
@@ -52,12 +48,12 @@ std::optional<Planes> combined_planes(const Studies& s) {
   const RunData* run = find_run(it->second, "geometry.element", scene::Element::Combined);
   if (!run) return std::nullopt;
   const json zs = scene_value(run->scene, "analysis.sections_z_mm");
-  const json parts = scene_value(run->scene, "geometry.sections");
-  if (!zs.is_array() || !parts.is_array()) return std::nullopt;
+  const std::vector<SectionSpan> spans = section_spans(*run);
+  if (!zs.is_array()) return std::nullopt;
   std::optional<std::size_t> screw, kneading;
   for (std::size_t i = 0; i < zs.size(); ++i) {
     if (!zs[i].is_number()) continue;
-    const std::string element = element_at(parts, zs[i].get<double>());
+    const std::string element = element_at(spans, zs[i].get<double>());
     if (element == scene::word(scene::Element::Screw) && !screw) screw = i;
     if (element == scene::word(scene::Element::Kneading) && !kneading) kneading = i;
   }
